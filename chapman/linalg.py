@@ -1,0 +1,93 @@
+"""Linear systems of the Sonine engine: exact over Q(alpha) and numeric at given alpha.
+
+Matrix elements are polynomials in alpha with rational coefficients (``flint.fmpq_poly``);
+the exact path solves over the field of rational functions (``RationalFunction``), the
+numeric path evaluates the polynomials with mpmath and solves in multiprecision.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import mpmath
+from flint import fmpq, fmpq_poly
+
+
+@dataclass(frozen=True)
+class RationalFunction:
+    """num/den in alpha, reduced, den with leading coefficient 1."""
+
+    num: fmpq_poly
+    den: fmpq_poly
+
+    @staticmethod
+    def make(num: fmpq_poly | int, den: fmpq_poly | int = 1) -> RationalFunction:
+        num, den = fmpq_poly(num), fmpq_poly(den)
+        if den == 0:
+            raise ZeroDivisionError("rational function with zero denominator")
+        if num == 0:
+            return RationalFunction(fmpq_poly(0), fmpq_poly(1))
+        g = num.gcd(den)
+        num, den = num // g, den // g
+        lead = den.coeffs()[-1]
+        return RationalFunction(num / lead, den / lead)
+
+    def __add__(self, other: RationalFunction) -> RationalFunction:
+        return RationalFunction.make(self.num * other.den + other.num * self.den, self.den * other.den)
+
+    def __sub__(self, other: RationalFunction) -> RationalFunction:
+        return RationalFunction.make(self.num * other.den - other.num * self.den, self.den * other.den)
+
+    def __mul__(self, other: RationalFunction) -> RationalFunction:
+        return RationalFunction.make(self.num * other.num, self.den * other.den)
+
+    def __truediv__(self, other: RationalFunction) -> RationalFunction:
+        if other.num == 0:
+            raise ZeroDivisionError("division by the zero rational function")
+        return RationalFunction.make(self.num * other.den, self.den * other.num)
+
+    def is_zero(self) -> bool:
+        return self.num == 0
+
+    def evaluate(self, alpha: mpmath.mpf) -> mpmath.mpf:
+        return poly_value(self.num, alpha) / poly_value(self.den, alpha)
+
+
+ZERO = RationalFunction(fmpq_poly(0), fmpq_poly(1))
+ONE = RationalFunction(fmpq_poly(1), fmpq_poly(1))
+
+
+def constant(value: fmpq | int) -> RationalFunction:
+    return RationalFunction.make(fmpq_poly([value]))
+
+
+def poly_value(poly: fmpq_poly, alpha: mpmath.mpf) -> mpmath.mpf:
+    """Horner evaluation in mpmath (exact rational coefficients, working precision)."""
+    out = mpmath.mpf(0)
+    for c in reversed(poly.coeffs()):
+        out = out * alpha + mpmath.mpf(int(c.p)) / int(c.q)
+    return out
+
+
+def solve_exact(
+    matrix: list[list[RationalFunction]], rhs: list[RationalFunction]
+) -> list[RationalFunction]:
+    """Gaussian elimination over Q(alpha); raises if the system is singular for generic alpha."""
+    n = len(rhs)
+    rows = [list(matrix[i]) + [rhs[i]] for i in range(n)]
+    for col in range(n):
+        pivot = next((r for r in range(col, n) if not rows[r][col].is_zero()), None)
+        if pivot is None:
+            raise ArithmeticError("Sonine system is singular for generic alpha")
+        rows[col], rows[pivot] = rows[pivot], rows[col]
+        inv = ONE / rows[col][col]
+        rows[col] = [entry * inv for entry in rows[col]]
+        for r in range(n):
+            if r != col and not rows[r][col].is_zero():
+                factor = rows[r][col]
+                rows[r] = [a - factor * b for a, b in zip(rows[r], rows[col], strict=True)]
+    return [rows[i][n] for i in range(n)]
+
+
+def solve_numeric(matrix: mpmath.matrix, rhs: mpmath.matrix) -> mpmath.matrix:
+    return mpmath.lu_solve(matrix, rhs)

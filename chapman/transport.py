@@ -1,0 +1,195 @@
+r"""Chapman–Enskog linear systems for the Navier–Stokes coefficients of a monodisperse gas.
+
+Framework of Brey, Dufty, Kim, Santos, PRE 58, 4638 (1998) (BDKS). With f^(1) =
+A . grad ln T + B . grad ln n + C_ij d_i u_j and, for a tracer, f_t^(1) = D . grad ln n_t,
+the scaled unknowns chi (velocities in v0 = sqrt(2T/m), times in 1/nu0) obey
+
+    A:  (zeta*/2) d.(c chi_A) - (zeta*/2) chi_A + L* chi_A = (1/2)[c d.(c phi0) - d phi0]
+    B:  (zeta*/2) d.(c chi_B)                   + L* chi_B = -c phi0 - (1/2) d phi0 + zeta* chi_A
+    C:  (zeta*/2) d.(c chi_C) + (zeta*/2) chi_C + L* chi_C = c_i d_j phi0 - delta_ij c.d phi0 / d
+    D:  (zeta*/2) d.(c chi_D)                   + L_t* chi_D = -c phi0
+
+(the extra -/+ zeta*/2 come from the temperature scaling of A and C, the zeta* chi_A from
+d_t grad ln T). Reduced coefficients (BDKS units; eta0 = (d+2) Gamma(d/2) sqrt(m T) /
+(8 pi^((d-1)/2) sigma^(d-1)), kappa0 = d(d+2) eta0 / (2(d-1) m), nu0 = n T / eta0):
+
+    eta*   = eta/eta0          = -2/((d-1)(d+2)) int R(c):chi_C dc
+    kappa* = kappa/kappa0      = -4(d-1)/(d^2 (d+2)) int c^2 c.chi_A dc
+    mu*    = n mu/(T kappa0)   = -4(d-1)/(d^2 (d+2)) int c^2 c.chi_B dc
+    D*     = n m D/eta0        = -(2/d) int c.chi_D dc
+    zeta*  = zeta/nu0
+
+Sonine order N means N terms in each unknown: chi = w(c) T(c) sum_k x_k S_k(c^2), with
+T = c (vectors) or R = c c - c^2 I/d (tensor), k = 1..N for A, B (the k = 0 term would
+carry momentum) and k = 0..N-1 for C, D; test functions T(c) S_l(c^2) for the same l
+(Galerkin). Two families differ only in the weight w: 'maxwell' (w = phi_M, standard)
+and 'hcs' (w = phi_M (1 + a2 S_2), Garzó, Santos, Montanero, Physica A 376, 94 (2007)).
+In both, the reference f0 = phi_M (1 + a2 S_2) in L* and in the sources.
+``a2_terms='linear'`` truncates every ingredient (collision matrix element, source, zeta*)
+at first order in a2 before solving, as BDKS do; ``'full'`` keeps all powers.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from fractions import Fraction
+from functools import cached_property
+
+from flint import fmpq, fmpq_poly
+
+from chapman.collision import (
+    Series,
+    linearized_operator_element,
+    series_add,
+    tracer_operator_element,
+)
+from chapman.sonine import (
+    RANK_TENSOR,
+    RANK_VECTOR,
+    X,
+    derivative_x,
+    hcs_polynomial,
+    maxwell_average,
+    sonine,
+    sonine_index,
+)
+
+PROBLEMS = ("thermal", "density", "shear", "diffusion")
+"""thermal: A (kappa*), density: B (mu*), shear: C (eta*), diffusion: D (tracer, D*)."""
+
+
+@dataclass(frozen=True)
+class ProblemShape:
+    rank: int
+    first_index: int
+    drift_shift: Fraction  # coefficient of zeta* chi in the equation (besides the drift)
+    tracer: bool
+
+
+SHAPES = {
+    "thermal": ProblemShape(RANK_VECTOR, 1, Fraction(-1, 2), False),
+    "density": ProblemShape(RANK_VECTOR, 1, Fraction(0), False),
+    "shear": ProblemShape(RANK_TENSOR, 0, Fraction(1, 2), False),
+    "diffusion": ProblemShape(RANK_VECTOR, 0, Fraction(0), True),
+}
+
+
+def _const_series(value: dict[int, Fraction]) -> Series:
+    return {k: fmpq_poly([fmpq(v.numerator, v.denominator)]) for k, v in value.items() if v}
+
+
+@dataclass(frozen=True)
+class SonineSystem:
+    """All alpha-polynomial ingredients of one unknown at Sonine order N (exact, cacheable)."""
+
+    d: int
+    order: int
+    weight: str
+    problem: str
+
+    @property
+    def shape(self) -> ProblemShape:
+        return SHAPES[self.problem]
+
+    @cached_property
+    def polynomials(self) -> list:
+        a = sonine_index(self.d, self.shape.rank)
+        k0 = self.shape.first_index
+        return [sonine(k, a) for k in range(k0, k0 + self.order)]
+
+    @cached_property
+    def weight_polynomial(self):
+        return hcs_polynomial(self.d) if self.weight == "hcs" else X * 0 + 1
+
+    def _contraction(self):
+        """T(c):T(c) as a polynomial in x = c^2."""
+        if self.shape.rank == RANK_VECTOR:
+            return X
+        return fmpq(self.d - 1, self.d) * X**2
+
+    @cached_property
+    def collision_matrix(self) -> list[list[Series]]:
+        """int psi_l L* chi_k dc (or L_t* for the tracer)."""
+        element = tracer_operator_element if self.shape.tracer else linearized_operator_element
+        reference = hcs_polynomial(self.d)
+        return [
+            [
+                element(reference, self.weight_polynomial * pk, ql, self.shape.rank, self.d)
+                for pk in self.polynomials
+            ]
+            for ql in self.polynomials
+        ]
+
+    @cached_property
+    def mass_matrix(self) -> list[list[Series]]:
+        """int psi_l chi_k dc."""
+        tt = self._contraction()
+        return [
+            [_const_series(maxwell_average(tt * ql * self.weight_polynomial * pk, self.d))
+             for pk in self.polynomials]
+            for ql in self.polynomials
+        ]
+
+    @cached_property
+    def drift_matrix(self) -> list[list[Series]]:
+        """int psi_l d/dc.(c chi_k) dc = -int chi_k (c . d/dc) psi_l dc."""
+        tt = self._contraction()
+        rank = self.shape.rank
+        out = []
+        for ql in self.polynomials:
+            euler = rank * ql + 2 * X * derivative_x(ql)
+            out.append([
+                _const_series({k: -v for k, v in maxwell_average(
+                    tt * euler * self.weight_polynomial * pk, self.d).items()})
+                for pk in self.polynomials
+            ])
+        return out
+
+    @cached_property
+    def source(self) -> list[Series]:
+        """int psi_l (source) dc with phi0 = phi_M h, h = 1 + a2 S_2."""
+        h = hcs_polynomial(self.d)
+        dh = derivative_x(h)
+        tt = self._contraction()
+        if self.problem == "thermal":
+            src = fmpq(1, 2) * (self.d * h + 2 * (X - 1) * (dh - h))
+        elif self.problem == "density":
+            src = -dh
+        elif self.problem == "shear":
+            src = 2 * (dh - h)  # 2 phi0'(x) R(c), with phi0' = phi_M (h' - h)
+        else:
+            src = -h
+        if self.problem == "shear":
+            return [_const_series(maxwell_average(tt * ql * src, self.d)) for ql in self.polynomials]
+        return [_const_series(maxwell_average(X * ql * src, self.d)) for ql in self.polynomials]
+
+    @cached_property
+    def functional(self) -> list[Series]:
+        """The transport coefficient is prefactor * sum_k functional_k x_k."""
+        if self.problem == "shear":
+            moment = fmpq(self.d - 1, self.d) * X**2
+        elif self.problem == "diffusion":
+            moment = X
+        else:
+            moment = X**2
+        return [_const_series(maxwell_average(moment * self.weight_polynomial * pk, self.d))
+                for pk in self.polynomials]
+
+    @property
+    def prefactor(self) -> Fraction:
+        d = self.d
+        if self.problem == "shear":
+            return Fraction(-2, (d - 1) * (d + 2))
+        if self.problem == "diffusion":
+            return Fraction(-2, d)
+        return Fraction(-4 * (d - 1), d * d * (d + 2))
+
+
+def series_terms(series: Series, a2_terms: str) -> Series:
+    """Truncate an a2-series: 'linear' keeps a2^0 and a2^1."""
+    if a2_terms == "linear":
+        return {k: v for k, v in series.items() if k <= 1}
+    return series
+
+
+__all__ = ["PROBLEMS", "SHAPES", "SonineSystem", "series_terms", "series_add"]
