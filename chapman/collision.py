@@ -21,11 +21,12 @@ c.c' (vectors) and (c.c')^2 - c^2 c'^2/d (traceless tensors).
 from __future__ import annotations
 
 from fractions import Fraction
+from functools import cache
 
 from flint import fmpq, fmpq_mpoly, fmpq_poly
 
 from chapman.gaussian import parallel_moment, perpendicular_moment
-from chapman.sonine import A, AP, B, RANK_SCALAR, RANK_TENSOR, RANK_VECTOR, U, V, W, substitute_x
+from chapman.sonine import AP, RANK_SCALAR, RANK_VECTOR, A, B, U, V, W
 
 Series = dict[int, fmpq_poly]
 """A quantity polynomial in the fourth cumulant a2: {power of a2: polynomial in alpha}."""
@@ -41,20 +42,33 @@ DOT_21 = A * B + W  # c2 . c1
 
 def expectation(integrand: fmpq_mpoly, d: int) -> Series:
     """sqrt(2 pi) E[integrand g Theta(g)] over the reduced Maxwellian pair, sigma = e_1."""
-    out: Series = {}
-    for exps, coeff in integrand.terms():
-        ea, eb, eap, eu, ev, ew, ex, ea2 = (int(e) for e in exps)
+    grouped: dict[tuple[int, int, int, int], fmpq] = {}
+    perp_table = _perpendicular_table(d)
+    for raw, coeff in zip(integrand.monoms(), integrand.coeffs(), strict=True):
+        ea, eb, eap, eu, ev, ew, ex, ea2 = (int(e) for e in raw)
         if ex:
             raise ValueError("collision integrand still contains the one-particle variable x")
-        perp = perpendicular_moment(eu, ev, ew, d)
-        if not perp:
-            continue
-        par = parallel_moment(ea, eb, eap)
-        if par == 0:
-            continue
-        weight = coeff * fmpq(perp.numerator, perp.denominator)
-        out[ea2] = out.get(ea2, fmpq_poly(0)) + par * weight
+        if ew % 2 or (ea + eb + eap) % 2:
+            continue  # odd moments vanish
+        key = (ea, eb, eap, ea2)
+        weight = coeff * perp_table(eu, ev, ew)
+        grouped[key] = grouped[key] + weight if key in grouped else weight
+    out: Series = {}
+    for (ea, eb, eap, ea2), weight in grouped.items():
+        if weight != 0:
+            term = parallel_moment(ea, eb, eap) * weight
+            out[ea2] = out[ea2] + term if ea2 in out else term
     return {k: v for k, v in out.items() if v != 0}
+
+
+@cache
+def _perpendicular_table(d: int):
+    @cache
+    def moment(i: int, j: int, k: int) -> fmpq:
+        value = perpendicular_moment(i, j, k, d)
+        return fmpq(value.numerator, value.denominator)
+
+    return moment
 
 
 def _tensor_pair(rank: int, d: int, trial_on: int) -> tuple[fmpq_mpoly, fmpq_mpoly]:
@@ -75,16 +89,46 @@ def fmpq_mpoly_one() -> fmpq_mpoly:
     return X1 * 0 + 1
 
 
+@cache
+def monomial_integral(i: int, j: int, l: int, rank: int, d: int, trial_on: int) -> fmpq_poly:
+    """K[x^i, x^j; T x^l]: the collision integral of monomials in c1^2, c2^2 and c^2.
+
+    Every integral is a combination of these; computing them once per (i, j, l) keeps the
+    expansions small (Sonine polynomials would multiply the number of terms per element).
+    """
+    gain_tensor, loss_tensor = _tensor_pair(rank, d, trial_on)
+    weight = X1**i * X2**j
+    integrand = weight * (gain_tensor * X1_POST**l - loss_tensor * X1**l)
+    return expectation(integrand, d).get(0, fmpq_poly(0))
+
+
+def _x_terms(poly: fmpq_mpoly) -> list[tuple[int, int, fmpq]]:
+    """(power of x, power of a2, coefficient) of a polynomial in x and a2."""
+    out = []
+    for raw, coeff in poly.terms():
+        exps = [int(e) for e in raw]
+        if any(e for k, e in enumerate(exps) if k not in (6, 7)):
+            raise ValueError("expected a polynomial in x and a2 only")
+        out.append((exps[6], exps[7], coeff))
+    return out
+
+
 def collision_integral(
     p1: fmpq_mpoly, p2: fmpq_mpoly, test: fmpq_mpoly, rank: int, d: int, trial_on: int
 ) -> Series:
     """K[P1, P2; psi] with psi = (rank tensor)(c) test(c^2) and the tensor factor on particle
     ``trial_on`` (1 or 2). p1, p2, test are polynomials in x = c^2 (and a2)."""
-    gain_tensor, loss_tensor = _tensor_pair(rank, d, trial_on)
-    weight = substitute_x(p1, X1) * substitute_x(p2, X2)
-    gain = gain_tensor * substitute_x(test, X1_POST)
-    loss = loss_tensor * substitute_x(test, X1)
-    return expectation(weight * (gain - loss), d)
+    out: Series = {}
+    terms2 = _x_terms(p2)
+    terms_test = _x_terms(test)
+    for i, e1, c1 in _x_terms(p1):
+        for j, e2, c2 in terms2:
+            for l, e3, c3 in terms_test:
+                value = monomial_integral(i, j, l, rank, d, trial_on)
+                if value != 0:
+                    e = e1 + e2 + e3
+                    out[e] = out.get(e, fmpq_poly(0)) + value * (c1 * c2 * c3)
+    return {k: v for k, v in out.items() if v != 0}
 
 
 def series_add(*terms: Series) -> Series:

@@ -18,7 +18,7 @@ All moments below are exact rationals; ``parallel_moment`` is a polynomial in al
 from __future__ import annotations
 
 from fractions import Fraction
-from functools import lru_cache
+from functools import cache
 from math import comb, factorial
 
 from flint import fmpq, fmpq_poly
@@ -40,7 +40,7 @@ def double_factorial_odd(m: int) -> int:
     return out
 
 
-@lru_cache(maxsize=None)
+@cache
 def _center_of_mass_moment(s: int) -> Fraction:
     """E[G^s] for G ~ N(0, 1/4)."""
     if s % 2:
@@ -49,7 +49,7 @@ def _center_of_mass_moment(s: int) -> Fraction:
     return Fraction(double_factorial_odd(m), 4**m)
 
 
-@lru_cache(maxsize=None)
+@cache
 def _relative_half_moment(n: int) -> Fraction:
     """Integral over g > 0 of g^(n+1) exp(-g^2/2): sqrt(2 pi) E[g^(n+1) Theta(g)], g ~ N(0,1).
 
@@ -62,14 +62,27 @@ def _relative_half_moment(n: int) -> Fraction:
     return Fraction(2**m * factorial(m))
 
 
-@lru_cache(maxsize=None)
-def _two_binomial_product(p: int, q: int) -> tuple[Fraction, ...]:
+@cache
+def _two_binomial_product(p: int, q: int) -> tuple[fmpq, ...]:
     """Coefficients in y of (y + 1/2)^p (y - 1/2)^q."""
     poly = fmpq_poly([fmpq(1, 2), 1]) ** p * fmpq_poly([fmpq(-1, 2), 1]) ** q
-    return tuple(Fraction(int(c.p), int(c.q)) for c in poly.coeffs())
+    return tuple(poly.coeffs())
 
 
-@lru_cache(maxsize=None)
+@cache
+def _moment_weights(total: int) -> tuple[fmpq, ...]:
+    """E[G^s] * int_0^inf g^(total-s+1) exp(-g^2/2) dg for s = 0..total (total even)."""
+    out = []
+    for s in range(total + 1):
+        if s % 2:
+            out.append(fmpq(0))
+        else:
+            value = _center_of_mass_moment(s) * _relative_half_moment(total - s)
+            out.append(fmpq(value.numerator, value.denominator))
+    return tuple(out)
+
+
+@cache
 def parallel_moment(p: int, q: int, r: int) -> fmpq_poly:
     """sqrt(2 pi) E[a^p b^q a'^r g Theta(g)] as a polynomial in alpha.
 
@@ -81,19 +94,19 @@ def parallel_moment(p: int, q: int, r: int) -> fmpq_poly:
     if total % 2:
         return fmpq_poly(0)
     rpq = _two_binomial_product(p, q)
-    weights = [
-        _center_of_mass_moment(s) * _relative_half_moment(total - s) if (total - s) % 2 == 0 else 0
-        for s in range(total + 1)
-    ]
-    coeffs = [Fraction(0)] * (r + 1)  # index: power of alpha
+    weights = _moment_weights(total)
+    coeffs = [fmpq(0)] * (r + 1)  # index: power of alpha
+    minus_half = fmpq(-1, 2)
     for j in range(r + 1):
-        h = sum((ri * weights[i + j] for i, ri in enumerate(rpq)), Fraction(0))
+        h = fmpq(0)
+        for i, ri in enumerate(rpq):
+            h += ri * weights[i + j]
         if h:
-            coeffs[r - j] += comb(r, j) * Fraction(-1, 2) ** (r - j) * h
-    return fmpq_poly([fmpq(c.numerator, c.denominator) for c in coeffs])
+            coeffs[r - j] += comb(r, j) * minus_half ** (r - j) * h
+    return fmpq_poly(coeffs)
 
 
-@lru_cache(maxsize=None)
+@cache
 def perpendicular_moment(i: int, j: int, k: int, d: int) -> Fraction:
     """E[U^i V^j W^k] for independent isotropic u, v in D = d-1 dims, variance 1/2 each.
 
@@ -115,7 +128,7 @@ def perpendicular_moment(i: int, j: int, k: int, d: int) -> Fraction:
     return pochhammer(Fraction(dim, 2), i + m) * v_part
 
 
-@lru_cache(maxsize=None)
+@cache
 def maxwell_moment(m: int, d: int) -> Fraction:
     """<c^(2m)> over the reduced Maxwellian pi^(-d/2) exp(-c^2): (d/2)_m."""
     return pochhammer(Fraction(d, 2), m)

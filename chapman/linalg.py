@@ -62,11 +62,17 @@ def constant(value: fmpq | int) -> RationalFunction:
 
 
 def poly_value(poly: fmpq_poly, alpha: mpmath.mpf) -> mpmath.mpf:
-    """Horner evaluation in mpmath (exact rational coefficients, working precision)."""
-    out = mpmath.mpf(0)
-    for c in reversed(poly.coeffs()):
-        out = out * alpha + mpmath.mpf(int(c.p)) / int(c.q)
-    return out
+    """The polynomial at alpha: evaluated exactly at the rational value of alpha (a binary
+    float or mpf is a dyadic rational), then rounded once to the working precision."""
+    exact = poly(exact_rational(alpha))
+    return mpmath.mpf(int(exact.p)) / int(exact.q)
+
+
+def exact_rational(value: mpmath.mpf | float) -> fmpq:
+    man, exp = mpmath.mpf(value).man_exp
+    if exp >= 0:
+        return fmpq(int(man) * 2**exp)
+    return fmpq(int(man), 2 ** (-exp))
 
 
 def solve_exact(

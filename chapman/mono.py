@@ -20,7 +20,7 @@ from chapman.hcs import HCSSystem
 from chapman.linalg import RationalFunction, constant, poly_value, solve_exact
 from chapman.spec import MonoSpec, check_alpha, check_choice
 from chapman.symbols import ALPHA
-from chapman.transport import PROBLEMS, SonineSystem, series_terms
+from chapman.transport import SonineSystem, series_terms
 
 A2_TERMS = ("linear", "full")
 COEFFICIENTS = {
@@ -56,42 +56,43 @@ def _series_exact(series: Series, a2: RationalFunction, a2_terms: str) -> Ration
     return out
 
 
-def _assemble_exact(system: SonineSystem, a2, zeta, a2_terms, extra_rhs=None):
-    half = constant(fmpq(1, 2))
-    shift = constant(fmpq(system.shape.drift_shift.numerator, system.shape.drift_shift.denominator))
+def _rational(value: Fraction) -> RationalFunction:
+    return constant(fmpq(value.numerator, value.denominator))
+
+
+def _drift_exact(entry: Series, a2, zeta, zeta0, a2_terms) -> RationalFunction:
+    """zeta* times a drift element; 'linear' keeps the product to first order in a2:
+    zeta* D_0 + zeta0 a2 D_1 with zeta0 the cooling rate at a2 = 0."""
+    if a2_terms == "full":
+        return zeta * _series_exact(entry, a2, a2_terms)
+    base = RationalFunction.make(entry.get(0, 0))
+    correction = RationalFunction.make(entry.get(1, 0)) * a2
+    return zeta * base + zeta0 * correction
+
+
+def _solve_system_exact(system, a2, zeta, zeta0, a2_terms, coupled=None):
+    """Moments y = P z of the solution z of one Sonine system."""
+    collision, drift, projection = system.moment_form(a2_terms)
     n = system.order
+    half, shift = _rational(Fraction(1, 2)), _rational(system.shape.drift_shift)
+    proj = [[_series_exact(projection[l][k], a2, a2_terms) for k in range(n)] for l in range(n)]
     matrix = [
         [
-            _series_exact(system.collision_matrix[l][k], a2, a2_terms)
-            + half * zeta * _series_exact(system.drift_matrix[l][k], a2, a2_terms)
-            + shift * zeta * _series_exact(system.mass_matrix[l][k], a2, a2_terms)
+            _series_exact(collision[l][k], a2, a2_terms)
+            + half * _drift_exact(drift[l][k], a2, zeta, zeta0, a2_terms)
+            + shift * zeta * proj[l][k]
             for k in range(n)
         ]
         for l in range(n)
     ]
     rhs = [_series_exact(s, a2, a2_terms) for s in system.source]
-    if extra_rhs is not None:
-        rhs = [r + e for r, e in zip(rhs, extra_rhs, strict=True)]
-    return matrix, rhs
-
-
-def _coefficient_exact(system, x, a2, a2_terms) -> RationalFunction:
-    total = RationalFunction.make(0)
-    for fk, xk in zip(system.functional, x, strict=True):
-        total = total + _series_exact(fk, a2, a2_terms) * xk
-    pre = system.prefactor
-    return total * constant(fmpq(pre.numerator, pre.denominator))
-
-
-def _mass_times(system, x, a2, zeta, a2_terms):
-    n = system.order
-    return [
-        sum(
-            (zeta * _series_exact(system.mass_matrix[l][k], a2, a2_terms) * x[k] for k in range(n)),
-            RationalFunction.make(0),
-        )
-        for l in range(n)
+    if coupled is not None:  # + zeta* chi_A in the density equation, projected
+        rhs = [r + zeta * y for r, y in zip(rhs, coupled, strict=True)]
+    z = solve_exact(matrix, rhs)
+    moments = [
+        sum((proj[l][k] * z[k] for k in range(n)), RationalFunction.make(0)) for l in range(n)
     ]
+    return moments
 
 
 def derive_exact(spec: MonoSpec, a2_terms: str = "linear") -> dict[str, RationalFunction]:
@@ -105,15 +106,17 @@ def derive_exact(spec: MonoSpec, a2_terms: str = "linear") -> dict[str, Rational
     a_coeffs = hcs.linear_exact()
     a2 = a_coeffs[0]
     zeta = hcs.cooling_rate_exact(a_coeffs, a2_terms)
-    systems = {p: SonineSystem(spec.d, spec.order, spec.weight, p) for p in PROBLEMS}
+    zeta0 = RationalFunction.make(hcs.mu(1, 0, 0)) * _rational(Fraction(2, spec.d))
     out = {"zeta": zeta, "a2": a2}
-    solutions = {}
-    for key, problem in (("kappa", "thermal"), ("eta", "shear"), ("D", "diffusion"), ("mu", "density")):
-        system = systems[problem]
-        extra = _mass_times(system, solutions["thermal"], a2, zeta, a2_terms) if problem == "density" else None
-        matrix, rhs = _assemble_exact(system, a2, zeta, a2_terms, extra)
-        solutions[problem] = solve_exact(matrix, rhs)
-        out[key] = _coefficient_exact(system, solutions[problem], a2, a2_terms)
+    moments_a = None
+    for key in ("kappa", "mu", "eta", "D"):
+        system = get_system(spec.d, spec.order, spec.weight, _PROBLEM_OF[key])
+        moments = _solve_system_exact(
+            system, a2, zeta, zeta0, a2_terms, moments_a if key == "mu" else None
+        )
+        if key == "kappa":
+            moments_a = moments
+        out[key] = moments[0] * _rational(system.prefactor * system.functional_sign)
     for k, ak in enumerate(a_coeffs[1:], start=3):
         out[f"a{k}"] = ak
     return out
@@ -158,36 +161,68 @@ def _series_value(series: Series, alpha, a2, a2_terms):
     return sum((poly_value(p, alpha) * a2**e for e, p in kept.items()), mpmath.mpf(0))
 
 
-def _solve_numeric(system: SonineSystem, alpha, a2, zeta, a2_terms, extra=None):
-    n = system.order
-    shift = mpmath.mpf(system.shape.drift_shift.numerator) / system.shape.drift_shift.denominator
-    mass = mpmath.matrix(n, n)
-    op = mpmath.matrix(n, n)
-    for l in range(n):
-        for k in range(n):
-            mass[l, k] = _series_value(system.mass_matrix[l][k], alpha, a2, a2_terms)
-            op[l, k] = (
-                _series_value(system.collision_matrix[l][k], alpha, a2, a2_terms)
-                + zeta / 2 * _series_value(system.drift_matrix[l][k], alpha, a2, a2_terms)
-                + shift * zeta * mass[l, k]
-            )
-    rhs = mpmath.matrix([_series_value(s, alpha, a2, a2_terms) for s in system.source])
-    if extra is not None:
-        rhs += zeta * (mass * extra)
-    x = mpmath.lu_solve(op, rhs)
-    value = sum(
-        (_series_value(f, alpha, a2, a2_terms) * x[k] for k, f in enumerate(system.functional)),
-        mpmath.mpf(0),
-    ) * (mpmath.mpf(system.prefactor.numerator) / system.prefactor.denominator)
-    eigen = mpmath.eig(mpmath.lu_solve(mass, op), left=False, right=False)
-    return x, value, min(mpmath.re(e) for e in eigen)
+@dataclass
+class NumericSystem:
+    """One Sonine system evaluated at one alpha (leading blocks give the lower orders:
+    the basis of order n is the first n functions of the basis of order N)."""
+
+    collision: mpmath.matrix
+    drift: mpmath.matrix  # at a2 = 0
+    drift_a2: mpmath.matrix  # its a2 part ('linear': multiplied by zeta0 instead of zeta*)
+    projection: mpmath.matrix
+    source: mpmath.matrix
+    shift: mpmath.mpf
+    scale: mpmath.mpf  # prefactor * functional sign
+
+    @staticmethod
+    def build(system: SonineSystem, alpha, a2, a2_terms) -> NumericSystem:
+        def mat(rows, terms=a2_terms):
+            return mpmath.matrix([[_series_value(e, alpha, a2, terms) for e in r] for r in rows])
+
+        collision, drift, projection = system.moment_form(a2_terms)
+        shift = system.shape.drift_shift
+        scale = system.prefactor * system.functional_sign
+        if a2_terms == "full":
+            drift_base, drift_a2 = mat(drift), mpmath.zeros(system.order)
+        else:
+            drift_base = mat([[{0: e[0]} if 0 in e else {} for e in r] for r in drift])
+            drift_a2 = mat([[{1: e[1]} if 1 in e else {} for e in r] for r in drift])
+        return NumericSystem(
+            mat(collision),
+            drift_base,
+            drift_a2,
+            mat(projection),
+            mpmath.matrix([_series_value(e, alpha, a2, a2_terms) for e in system.source]),
+            mpmath.mpf(shift.numerator) / shift.denominator,
+            mpmath.mpf(scale.numerator) / scale.denominator,
+        )
+
+    def solve(self, n: int, zeta, zeta0, coupled=None):
+        """Moments y, coefficient, and (projection, operator) at order n <= full order."""
+        proj = self.projection[:n, :n]
+        drift = zeta * self.drift[:n, :n] + zeta0 * self.drift_a2[:n, :n]
+        op = self.collision[:n, :n] + drift / 2 + self.shift * zeta * proj
+        rhs = self.source[:n, 0]
+        if coupled is not None:
+            rhs = rhs + zeta * coupled
+        moments = proj * mpmath.lu_solve(op, rhs)
+        return moments, self.scale * moments[0], (proj, op)
+
+
+def min_eigenvalue(mass: mpmath.matrix, op: mpmath.matrix) -> float:
+    """Smallest real part of the eigenvalues of mass^-1 op (the truncated operator)."""
+    reduced = mpmath.inverse(mass) * op if mass != mpmath.eye(mass.rows) else op
+    if reduced.rows == 1:  # mpmath.eig wraps the single eigenvalue of a 1x1 matrix
+        return float(reduced[0, 0])
+    eigen = mpmath.eig(reduced, left=False, right=False)
+    return float(min(mpmath.re(e) for e in eigen))
 
 
 def evaluate(
     spec: MonoSpec,
     alpha: float,
     a2_terms: str = "linear",
-    rtol: float = 1e-3,
+    rtol: float = 1e-2,
     dps: int = 40,
     warn: bool = True,
 ) -> MonoResult:
@@ -205,19 +240,25 @@ def evaluate(
         a_coeffs = hcs.numeric(alpha, spec.hcs_truncation)
         a2 = a_coeffs[0]
         zeta = _zeta_numeric(hcs, a_coeffs, al, a2_terms)
+        zeta0 = poly_value(hcs.mu(1, 0, 0), al) * 2 / spec.d
         sequences: dict[str, list[float]] = {k: [] for k in _PROBLEM_OF}
         min_eig: dict[str, float] = {}
+        numeric = {
+            key: NumericSystem.build(
+                get_system(spec.d, spec.order, spec.weight, problem), al, a2, a2_terms
+            )
+            for key, problem in _PROBLEM_OF.items()
+        }
         for n in range(1, spec.order + 1):
-            solution_a = None
+            moments_a = None
             for key in ("kappa", "mu", "eta", "D"):
-                system = get_system(spec.d, n, spec.weight, _PROBLEM_OF[key])
-                extra = solution_a if key == "mu" else None
-                x, value, eig = _solve_numeric(system, al, a2, zeta, a2_terms, extra)
+                coupled = moments_a if key == "mu" else None
+                moments, value, eig = numeric[key].solve(n, zeta, zeta0, coupled)
                 if key == "kappa":
-                    solution_a = x
+                    moments_a = moments
                 sequences[key].append(float(value))
                 if n == spec.order:
-                    min_eig[key] = float(eig)
+                    min_eig[key] = min_eigenvalue(*eig)
         values = {"zeta": float(zeta), "a2": float(a2)}
         for k, ak in enumerate(a_coeffs[1:], start=3):
             values[f"a{k}"] = float(ak)

@@ -35,6 +35,7 @@ from dataclasses import dataclass
 from fractions import Fraction
 from functools import cached_property
 
+import flint
 from flint import fmpq, fmpq_poly
 
 from chapman.collision import (
@@ -163,17 +164,39 @@ class SonineSystem:
             return [_const_series(maxwell_average(tt * ql * src, self.d)) for ql in self.polynomials]
         return [_const_series(maxwell_average(X * ql * src, self.d)) for ql in self.polynomials]
 
-    @cached_property
-    def functional(self) -> list[Series]:
-        """The transport coefficient is prefactor * sum_k functional_k x_k."""
-        if self.problem == "shear":
-            moment = fmpq(self.d - 1, self.d) * X**2
-        elif self.problem == "diffusion":
-            moment = X
-        else:
-            moment = X**2
-        return [_const_series(maxwell_average(moment * self.weight_polynomial * pk, self.d))
-                for pk in self.polynomials]
+    @property
+    def functional_sign(self) -> int:
+        """The coefficient is prefactor * sign * y_0 with y = M x the moments of the solution.
+
+        y_0 is the moment with the lowest test function: R (shear), c (diffusion), or
+        c S_1(c^2) = c((d+2)/2 - c^2) for the heat flux, i.e. q = T int S(V) f1 dV, exact for
+        any f1 without momentum (and identical to the c^2 c moment in the standard family).
+        """
+        return -1 if self.problem in ("thermal", "density") else 1
+
+    def moment_form(self, a2_terms: str) -> tuple[SeriesMatrix, SeriesMatrix, SeriesMatrix]:
+        """(collision, drift, projection) matrices of the system in the form used for solving.
+
+        'linear': in the moments y = M x, the operators L M^-1 and D M^-1 expanded to first
+        order in a2 (the projection is the identity) - for the Maxwellian weight M has no
+        a2 and this is BDKS's convention; for the HCS weight it is that of Garzó, Santos,
+        Montanero (2007), who linearise the collision frequencies nu = L/M in a2.
+        'full': the Galerkin system L x = ... itself, every power of a2 kept; projection M.
+        """
+        if a2_terms == "full":
+            return self.collision_matrix, self.drift_matrix, self.mass_matrix
+        mass = _constant_matrices(self.mass_matrix)
+        inv0 = mass[0].inv()
+        inverse = {0: inv0}
+        if 1 in mass:
+            inverse[1] = -(inv0 * mass[1] * inv0)
+        identity = {0: flint.fmpq_mat(self.order, self.order, [
+            1 if i == j else 0 for i in range(self.order) for j in range(self.order)])}
+        return (
+            _series_matmul(self.collision_matrix, inverse, max_power=1),
+            _series_matmul(self.drift_matrix, inverse, max_power=1),
+            _matrices_to_series(identity, self.order),
+        )
 
     @property
     def prefactor(self) -> Fraction:
@@ -185,6 +208,52 @@ class SonineSystem:
         return Fraction(-4 * (d - 1), d * d * (d + 2))
 
 
+SeriesMatrix = list[list[Series]]
+
+
+def _constant_matrices(matrix: SeriesMatrix) -> dict[int, flint.fmpq_mat]:
+    """An alpha-independent series matrix as {power of a2: rational matrix}."""
+    n = len(matrix)
+    powers = sorted({e for row in matrix for entry in row for e in entry})
+    out = {}
+    for e in powers:
+        values = []
+        for row in matrix:
+            for entry in row:
+                poly = entry.get(e, fmpq_poly(0))
+                if poly.degree() > 0:
+                    raise ValueError("mass matrix depends on alpha")
+                values.append(poly[0])
+        out[e] = flint.fmpq_mat(n, n, values)
+    return out
+
+
+def _matrices_to_series(mats: dict[int, flint.fmpq_mat], n: int) -> SeriesMatrix:
+    return [
+        [{e: fmpq_poly([m[i, j]]) for e, m in mats.items() if m[i, j] != 0} for j in range(n)]
+        for i in range(n)
+    ]
+
+
+def _series_matmul(
+    left: SeriesMatrix, right: dict[int, flint.fmpq_mat], max_power: int
+) -> SeriesMatrix:
+    """left (alpha-polynomial series) times a constant series, truncated in a2."""
+    n = len(left)
+    out: SeriesMatrix = [[{} for _ in range(n)] for _ in range(n)]
+    for i in range(n):
+        for j in range(n):
+            acc: Series = {}
+            for k in range(n):
+                for e1, poly in left[i][k].items():
+                    for e2, mat in right.items():
+                        if e1 + e2 > max_power or mat[k, j] == 0:
+                            continue
+                        acc[e1 + e2] = acc.get(e1 + e2, fmpq_poly(0)) + poly * mat[k, j]
+            out[i][j] = {e: v for e, v in acc.items() if v != 0}
+    return out
+
+
 def series_terms(series: Series, a2_terms: str) -> Series:
     """Truncate an a2-series: 'linear' keeps a2^0 and a2^1."""
     if a2_terms == "linear":
@@ -192,4 +261,4 @@ def series_terms(series: Series, a2_terms: str) -> Series:
     return series
 
 
-__all__ = ["PROBLEMS", "SHAPES", "SonineSystem", "series_terms", "series_add"]
+__all__ = ["PROBLEMS", "SHAPES", "SeriesMatrix", "SonineSystem", "series_terms", "series_add"]

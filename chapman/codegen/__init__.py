@@ -1,0 +1,45 @@
+"""Code generation: exact Chapman–Enskog expressions -> fast, accurate numba modules.
+
+Public API::
+
+    from chapman.codegen import generate, check, default_specs, load_config
+    generate()                                   # default set -> coeffs_generated/
+    generate(load_config("extra.toml"), "out/")  # other sets
+    check().ok                                   # committed files up to date?
+
+See docs/codegen.md for the representation of the coefficients and the accuracy bound.
+"""
+
+from chapman.codegen.config import load_config, parse_config, specs_from_options
+from chapman.codegen.emitter import module_name, render_module
+from chapman.codegen.generate import (
+    ACCURACY,
+    CheckReport,
+    GenerationReport,
+    check,
+    default_provider,
+    default_specs,
+    generate,
+    load_provider,
+    package_out_dir,
+)
+from chapman.codegen.printer import cse_assignments, float_literal
+
+__all__ = [
+    "ACCURACY",
+    "CheckReport",
+    "GenerationReport",
+    "check",
+    "cse_assignments",
+    "default_provider",
+    "default_specs",
+    "float_literal",
+    "generate",
+    "load_config",
+    "load_provider",
+    "module_name",
+    "package_out_dir",
+    "parse_config",
+    "render_module",
+    "specs_from_options",
+]

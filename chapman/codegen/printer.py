@@ -160,7 +160,8 @@ def horner_lines(name: str, coefficients: Sequence[Fraction], var: str) -> list[
     coeffs = _trim(coefficients)
     lines = [f"{name} = {float_literal(coeffs[-1])}"]
     for c in reversed(coeffs[:-1]):
-        lines.append(f"{name} = {var}*{name}" if c == 0 else f"{name} = {float_literal(c)} + {var}*{name}")
+        step = f"{var}*{name}" if c == 0 else f"{float_literal(c)} + {var}*{name}"
+        lines.append(f"{name} = {step}")
     return lines
 
 

@@ -114,7 +114,9 @@ def alpha_symbol(exprs: dict[str, sympy.Expr]) -> sympy.Symbol | None:
     return found
 
 
-def decompose(expr: sympy.Expr, alpha: sympy.Symbol | None, name: str = "expression") -> Decomposition:
+def decompose(
+    expr: sympy.Expr, alpha: sympy.Symbol | None, name: str = "expression"
+) -> Decomposition:
     """Factor an exact rational function of alpha into the form described in the module doc.
 
     Raises ValueError if ``expr`` is not a rational function with rational coefficients.
@@ -188,7 +190,7 @@ def factor_mode(factor: Factor) -> tuple[str, float]:
     # long double (64-bit mantissa on x86) is accurate enough to estimate a condition number
     # near the 1e1..1e2 decision threshold; exactness is not needed for a threshold test.
     grid = _GRID.astype(np.longdouble)
-    coeffs = [np.longdouble(c.numerator) / np.longdouble(c.denominator) for c in factor.coefficients]
+    coeffs = [np.longdouble(float(c)) for c in factor.coefficients]
     value = np.zeros_like(grid)
     absolute = np.zeros_like(grid)
     derivative = np.zeros_like(grid)

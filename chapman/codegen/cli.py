@@ -1,0 +1,232 @@
+"""Click commands ``generate`` and ``check`` (registered in the main ``chapman`` CLI).
+
+Bad input (unknown family or weight, order 0, malformed TOML, unknown TOML key, output
+folder not writable) gives one ``Error: ...`` line on stderr and exit status 1 (2 for
+click's own usage errors), never a traceback: the Python API raises ValueError with the
+same message and the commands turn it into ``click.ClickException``.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+from typing import Any
+
+import click
+
+from chapman.codegen.config import load_config, specs_from_options
+from chapman.codegen.generate import (
+    GenerationReport,
+    Provider,
+    check,
+    default_provider,
+    generate,
+    load_provider,
+)
+from chapman.spec import MonoSpec
+
+__all__ = ["check_command", "generate_command"]
+
+#: Coefficients shown in the summary table (if the modules have them), with short labels.
+TABLE_COLUMNS = (
+    ("cooling_rate", "zeta*"),
+    ("hcs_a2", "a2"),
+    ("shear_viscosity", "eta*"),
+    ("thermal_conductivity", "kappa*"),
+    ("heat_flux_density_coefficient", "mu*"),
+    ("self_diffusion", "D*"),
+)
+
+GENERATE_HELP = """Generate numba modules of the transport coefficients.
+
+\b
+Without arguments: the default set (monodisperse, d = 2 and 3, weights maxwell and
+hcs, Sonine orders N = 1..4) written into the package folder coeffs_generated/.
+Other sets: --config FILE.toml, or the spec options --family/--dim/--order/...
+(each may be repeated; all combinations are generated), with --out DIR.
+
+\b
+TOML schema (every value may also be a list; lists expand as a product):
+  [[mono]]                    # one table per group of monodisperse specs
+  d = [2, 3]                  # required: 2 or 3
+  order = [1, 2, 3]           # required: Sonine order N >= 1
+  weight = "maxwell"          # optional: "maxwell" (default) or "hcs"
+  hcs_cumulants = 1           # optional: default 1
+  hcs_truncation = "linear"   # optional: "linear" (default) or "quadratic"
+Unknown keys are errors.
+
+\b
+--json prints exactly one JSON object on stdout with the keys:
+  out_dir          absolute path of the output folder
+  seconds          wall time of the whole generation
+  files_written    file names (re)written, sorted
+  files_unchanged  file names whose bytes were already up to date
+  alpha            the restitution coefficient of the probe values
+  versions         {"chapman": ..., "sympy": ...} written into the headers
+  modules          one object per module: module, file, key, spec (as_dict),
+                   written, seconds_expressions (engine), seconds_render,
+                   factors {plain, double_double}, values {name: value at alpha}
+"""
+
+
+def _resolve_provider(reference: str | None) -> Provider:
+    return load_provider(reference) if reference else default_provider()
+
+
+def _select_specs(config: str | None, options: dict[str, Any]) -> list[MonoSpec] | None:
+    """None for the default set, else the specs of --config or of the spec options."""
+    given = {key: value for key, value in options.items() if value}
+    family = given.pop("family", None)
+    if config is not None:
+        if given or family:
+            raise ValueError("use either --config or the spec options (--dim, --order, ...)")
+        return load_config(config)
+    if not given and not family:
+        return None
+    if "d" not in given or "order" not in given:
+        raise ValueError("--dim and --order are required when choosing specs by options")
+    return specs_from_options(family or "mono", **given)
+
+
+def _spec_options(function: Any) -> Any:
+    options = [
+        click.option("--config", "config", type=click.Path(dir_okay=False), default=None,
+                     help="TOML file listing the specs (schema above / docs/codegen.md)."),
+        click.option("--family", default=None, help="Family of the specs: mono."),
+        click.option("--dim", "d", type=int, multiple=True, help="Dimension d (2 or 3)."),
+        click.option("--order", type=int, multiple=True, help="Sonine order N >= 1."),
+        click.option("--weight", multiple=True, help="Sonine weight: maxwell or hcs."),
+        click.option("--hcs-cumulants", type=int, multiple=True,
+                     help="Number of HCS cumulants kept (default 1)."),
+        click.option("--hcs-truncation", multiple=True,
+                     help="HCS truncation: linear (default) or quadratic."),
+        click.option("--out", "out", type=click.Path(file_okay=False), default=None,
+                     help="Output folder (default: the package folder coeffs_generated/)."),
+        click.option("--provider", default=None, metavar="MODULE:FUNCTION",
+                     help="Expression provider (default chapman.api:mono_expressions)."),
+        click.option("--progress/--no-progress", default=None,
+                     help="tqdm progress bar on stderr (default: when stderr is a terminal)."),
+    ]
+    for option in reversed(options):
+        function = option(function)
+    return function
+
+
+def _format_table(report: GenerationReport) -> str:
+    names = {name for module in report.modules for name in module.values}
+    columns = [(name, label) for name, label in TABLE_COLUMNS if name in names]
+    width = max([len("module")] + [len(m.module) for m in report.modules])
+    head = f"{'module':<{width}}  {'status':<9}" + "".join(
+        f"{label + f'({report.alpha:g})':>16}" for _, label in columns
+    )
+    lines = [head, "-" * len(head)]
+    for module in report.modules:
+        row = f"{module.module:<{width}}  {'written' if module.written else 'unchanged':<9}"
+        for name, _ in columns:
+            value = module.values.get(name)
+            row += f"{value:>16.10g}" if value is not None else f"{'-':>16}"
+        lines.append(row)
+    written = len(report.files_written)
+    lines.append(
+        f"{len(report.modules)} modules in {report.out_dir} ({report.seconds:.1f} s): "
+        f"{written} file(s) written, {len(report.files_unchanged)} unchanged"
+    )
+    return "\n".join(lines)
+
+
+@click.command("generate", help=GENERATE_HELP)
+@_spec_options
+@click.option("--alpha", "probe_alpha", type=float, default=0.8, show_default=True,
+              help="Restitution coefficient of the values shown.")
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object (keys above).")
+def generate_command(
+    config: str | None,
+    family: str | None,
+    d: tuple[int, ...],
+    order: tuple[int, ...],
+    weight: tuple[str, ...],
+    hcs_cumulants: tuple[int, ...],
+    hcs_truncation: tuple[str, ...],
+    out: str | None,
+    provider: str | None,
+    progress: bool | None,
+    probe_alpha: float,
+    as_json: bool,
+) -> None:
+    """Generate numba modules (see GENERATE_HELP)."""
+    options = {"family": family, "d": d, "order": order, "weight": weight,
+               "hcs_cumulants": hcs_cumulants, "hcs_truncation": hcs_truncation}
+    try:
+        if not 0.0 < probe_alpha <= 1.0:
+            raise ValueError(f"--alpha must be in (0, 1], got {probe_alpha!r}")
+        specs = _select_specs(config, options)
+        report = generate(
+            specs,
+            Path(out) if out else None,
+            _resolve_provider(provider),
+            progress=sys.stderr.isatty() if progress is None else progress,
+            probe_alpha=probe_alpha,
+        )
+    except ValueError as exc:
+        raise click.ClickException(str(exc)) from None
+    except OSError as exc:
+        raise click.ClickException(f"cannot write generated files: {exc}") from None
+    if as_json:
+        click.echo(json.dumps(report.as_dict(), sort_keys=True))
+    else:
+        click.echo(_format_table(report))
+
+
+@click.command("check")
+@_spec_options
+def check_command(
+    config: str | None,
+    family: str | None,
+    d: tuple[int, ...],
+    order: tuple[int, ...],
+    weight: tuple[str, ...],
+    hcs_cumulants: tuple[int, ...],
+    hcs_truncation: tuple[str, ...],
+    out: str | None,
+    provider: str | None,
+    progress: bool | None,
+) -> None:
+    """Check that generated files are up to date.
+
+    Regenerates into a temporary folder and compares bytes with the committed
+    coeffs_generated/ (or --out DIR, with the same spec options as `generate`).  Exits
+    with status 1 naming each stale, missing or extra file.
+    """
+    options = {"family": family, "d": d, "order": order, "weight": weight,
+               "hcs_cumulants": hcs_cumulants, "hcs_truncation": hcs_truncation}
+    try:
+        specs = _select_specs(config, options)
+        report = check(
+            specs,
+            Path(out) if out else None,
+            _resolve_provider(provider),
+            progress=sys.stderr.isatty() if progress is None else progress,
+        )
+    except ValueError as exc:
+        raise click.ClickException(str(exc)) from None
+    if report.ok:
+        click.echo(f"up to date: {report.out_dir}")
+        return
+    for problem in report.problems():
+        click.echo(problem, err=True)
+    default = specs is None and out is None
+    hint = "chapman generate" if default else "chapman generate with the same options"
+    raise click.ClickException(
+        f"{len(report.problems())} generated file(s) out of date in {report.out_dir}; "
+        f"run `{hint}` and commit the result"
+    )
+
+
+@click.group()
+def codegen_group() -> None:
+    """Code generation commands (also available as `chapman generate` / `chapman check`)."""
+
+
+codegen_group.add_command(generate_command)
+codegen_group.add_command(check_command)
