@@ -80,7 +80,8 @@ def _load(path: Path, key: str) -> dict[str, RationalFunction] | None:
         if entry.get("key") != key or entry.get("checksum") != _checksum(payload):
             raise ValueError("checksum mismatch")
         return {
-            k: RationalFunction.make(_decode(num), _decode(den)) for k, (num, den) in payload.items()
+            k: RationalFunction.make(_decode(num), _decode(den))
+            for k, (num, den) in payload.items()
         }
     except (ValueError, KeyError, TypeError, OSError):
         warnings.warn(f"corrupted chapman cache entry {path.name} rebuilt", stacklevel=3)

@@ -164,8 +164,6 @@ def tracer_operator_element(
     return series_scale(part, Fraction(-(d + 2), 4))
 
 
-def collisional_moment(
-    p1: fmpq_mpoly, p2: fmpq_mpoly, test: fmpq_mpoly, d: int
-) -> Series:
+def collisional_moment(p1: fmpq_mpoly, p2: fmpq_mpoly, test: fmpq_mpoly, d: int) -> Series:
     """-int psi J*[phi_M p1, phi_M p2] dc for a scalar test function psi(c^2)."""
     return series_scale(collision_integral(p1, p2, test, RANK_SCALAR, d, 1), Fraction(-(d + 2), 4))

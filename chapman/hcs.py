@@ -69,8 +69,10 @@ class HCSSystem:
             row = []
             for k in self.indices:
                 mu1_k = self.mu(1, k, 0) + self.mu(1, 0, k)
-                entry = self.mu(p, k, 0) + self.mu(p, 0, k) - p * two_over_d * (
-                    mu1_k * xp + mu1_0 * _q(self.moment(p, k))
+                entry = (
+                    self.mu(p, k, 0)
+                    + self.mu(p, 0, k)
+                    - p * two_over_d * (mu1_k * xp + mu1_0 * _q(self.moment(p, k)))
                 )
                 row.append(entry)
             rows.append(row)
@@ -83,7 +85,9 @@ class HCSSystem:
         matrix = [[RationalFunction.make(e) for e in row] for row in rows]
         return solve_exact(matrix, [RationalFunction.make(e) for e in rhs])
 
-    def cooling_rate_exact(self, coefficients: list[RationalFunction], a2_terms: str) -> RationalFunction:
+    def cooling_rate_exact(
+        self, coefficients: list[RationalFunction], a2_terms: str
+    ) -> RationalFunction:
         """zeta* = (2/d) mu_1 with mu_1 linear in the a_k ('linear') or to second order ('full')."""
         zeta = RationalFunction.make(self.mu(1, 0, 0))
         a = dict(zip(self.indices, coefficients, strict=True))
@@ -112,8 +116,18 @@ class HCSSystem:
                         total += ak * al * mup
                     for j, aj in coeff.items():
                         if order_kl + (j != 0) <= max_order:
-                            total -= p * mpmath.mpf(2) / self.d * ak * al * mu1 * aj * (
-                                mpmath.mpf(self.moment(p, j).numerator) / self.moment(p, j).denominator
+                            total -= (
+                                p
+                                * mpmath.mpf(2)
+                                / self.d
+                                * ak
+                                * al
+                                * mu1
+                                * aj
+                                * (
+                                    mpmath.mpf(self.moment(p, j).numerator)
+                                    / self.moment(p, j).denominator
+                                )
                             )
             out.append(total)
         return out

@@ -33,10 +33,14 @@ class RationalFunction:
         return RationalFunction(num / lead, den / lead)
 
     def __add__(self, other: RationalFunction) -> RationalFunction:
-        return RationalFunction.make(self.num * other.den + other.num * self.den, self.den * other.den)
+        return RationalFunction.make(
+            self.num * other.den + other.num * self.den, self.den * other.den
+        )
 
     def __sub__(self, other: RationalFunction) -> RationalFunction:
-        return RationalFunction.make(self.num * other.den - other.num * self.den, self.den * other.den)
+        return RationalFunction.make(
+            self.num * other.den - other.num * self.den, self.den * other.den
+        )
 
     def __mul__(self, other: RationalFunction) -> RationalFunction:
         return RationalFunction.make(self.num * other.num, self.den * other.den)

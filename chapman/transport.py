@@ -126,8 +126,10 @@ class SonineSystem:
         """int psi_l chi_k dc."""
         tt = self._contraction()
         return [
-            [_const_series(maxwell_average(tt * ql * self.weight_polynomial * pk, self.d))
-             for pk in self.polynomials]
+            [
+                _const_series(maxwell_average(tt * ql * self.weight_polynomial * pk, self.d))
+                for pk in self.polynomials
+            ]
             for ql in self.polynomials
         ]
 
@@ -139,11 +141,19 @@ class SonineSystem:
         out = []
         for ql in self.polynomials:
             euler = rank * ql + 2 * X * derivative_x(ql)
-            out.append([
-                _const_series({k: -v for k, v in maxwell_average(
-                    tt * euler * self.weight_polynomial * pk, self.d).items()})
-                for pk in self.polynomials
-            ])
+            out.append(
+                [
+                    _const_series(
+                        {
+                            k: -v
+                            for k, v in maxwell_average(
+                                tt * euler * self.weight_polynomial * pk, self.d
+                            ).items()
+                        }
+                    )
+                    for pk in self.polynomials
+                ]
+            )
         return out
 
     @cached_property
@@ -161,7 +171,9 @@ class SonineSystem:
         else:
             src = -h
         if self.problem == "shear":
-            return [_const_series(maxwell_average(tt * ql * src, self.d)) for ql in self.polynomials]
+            return [
+                _const_series(maxwell_average(tt * ql * src, self.d)) for ql in self.polynomials
+            ]
         return [_const_series(maxwell_average(X * ql * src, self.d)) for ql in self.polynomials]
 
     @property
@@ -190,8 +202,13 @@ class SonineSystem:
         inverse = {0: inv0}
         if 1 in mass:
             inverse[1] = -(inv0 * mass[1] * inv0)
-        identity = {0: flint.fmpq_mat(self.order, self.order, [
-            1 if i == j else 0 for i in range(self.order) for j in range(self.order)])}
+        identity = {
+            0: flint.fmpq_mat(
+                self.order,
+                self.order,
+                [1 if i == j else 0 for i in range(self.order) for j in range(self.order)],
+            )
+        }
         return (
             _series_matmul(self.collision_matrix, inverse, max_power=1),
             _series_matmul(self.drift_matrix, inverse, max_power=1),

@@ -1,0 +1,243 @@
+"""The ``chapman`` command line.
+
+Every command that computes something accepts ``--json`` and then prints exactly one JSON
+object (keys listed in its ``--help``). Errors print one line ``error: ...`` and exit 2.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import warnings
+
+import click
+
+from chapman.spec import WEIGHTS
+
+QUANTITIES = {
+    "zeta": "cooling_rate",
+    "a2": "hcs_a2",
+    "eta": "shear_viscosity",
+    "kappa": "thermal_conductivity",
+    "mu": "heat_flux_density_coefficient",
+    "D": "self_diffusion",
+}
+
+
+@click.group()
+@click.version_option(package_name="chapman")
+def cli() -> None:
+    """Chapman–Enskog coefficients of granular gases, their generated code, solvers and MD."""
+
+
+@cli.group()
+def coeffs() -> None:
+    """Numeric transport coefficients at given alpha."""
+
+
+@coeffs.command("mono")
+@click.option("--d", "d", type=click.Choice(["2", "3"]), required=True, help="Dimension.")
+@click.option(
+    "--alpha",
+    type=click.FloatRange(0, 1, min_open=True),
+    required=True,
+    help="Coefficient of normal restitution, 0 < alpha <= 1.",
+)
+@click.option(
+    "--order",
+    type=click.IntRange(min=1),
+    default=4,
+    show_default=True,
+    help="Sonine order N (terms per Chapman–Enskog function).",
+)
+@click.option(
+    "--weight",
+    type=click.Choice(WEIGHTS),
+    default="maxwell",
+    show_default=True,
+    help="maxwell: standard Sonine family; hcs: modified family (HCS weight).",
+)
+@click.option(
+    "--a2-terms",
+    type=click.Choice(["linear", "full"]),
+    default="linear",
+    show_default=True,
+    help="Truncation of each ingredient in a2.",
+)
+@click.option(
+    "--hcs-cumulants",
+    type=click.IntRange(min=1),
+    default=1,
+    show_default=True,
+    help="Number of HCS Sonine coefficients a2..a_{K+1}.",
+)
+@click.option(
+    "--hcs-truncation",
+    type=click.Choice(["linear", "quadratic"]),
+    default="linear",
+    show_default=True,
+    help="HCS moment equations: linear or quadratic in the a_k.",
+)
+@click.option(
+    "--rtol",
+    type=float,
+    default=1e-2,
+    show_default=True,
+    help="Relative change between orders N-1 and N above which 'converged' is false.",
+)
+@click.option(
+    "--plot",
+    type=click.Path(dir_okay=False),
+    default=None,
+    help="Save the Sonine sequences vs N as a PNG.",
+)
+@click.option(
+    "--json",
+    "as_json",
+    is_flag=True,
+    help="Print one JSON object: zeta, a2, eta, kappa, mu, D (reduced, BDKS units), "
+    "converged (bool), order, d, alpha, weight, reasons (list), "
+    "min_eigenvalue (per coefficient), sequences (per coefficient, N = 1..order).",
+)
+def coeffs_mono(
+    d, alpha, order, weight, a2_terms, hcs_cumulants, hcs_truncation, rtol, plot, as_json
+) -> None:
+    """Shear viscosity eta*, conductivity kappa*, mu*, self-diffusion D*, cooling rate zeta*."""
+    from chapman.api import mono_result
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore" if as_json else "default")
+        result = mono_result(
+            int(d),
+            alpha,
+            order,
+            weight,
+            a2_terms=a2_terms,
+            rtol=rtol,
+            hcs_cumulants=hcs_cumulants,
+            hcs_truncation=hcs_truncation,
+        )
+    if plot:
+        _plot_sequences(result, plot)
+    if as_json:
+        payload = result.as_dict()
+        payload.update(
+            reasons=result.reasons, min_eigenvalue=result.min_eigenvalue, sequences=result.sequences
+        )
+        click.echo(json.dumps(payload, sort_keys=True))
+        return
+    click.echo(f"d={d} alpha={alpha} order={order} weight={weight}")
+    for key, value in result.values.items():
+        click.echo(f"  {key:>6} = {value: .10g}")
+    status = "yes" if result.converged else "NO: " + "; ".join(result.reasons)
+    click.echo(f"  converged: {status}")
+
+
+def _plot_sequences(result, path: str) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6, 4))
+    orders = range(1, result.order + 1)
+    for key, seq in result.sequences.items():
+        ax.plot(orders, seq, marker="o", label=key)
+    ax.set_xlabel("Sonine order N")
+    ax.set_ylabel("reduced coefficient")
+    ax.set_title(f"d={result.d}, alpha={result.alpha}, weight={result.weight}")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+@cli.group()
+def derive() -> None:
+    """Exact expressions in alpha."""
+
+
+@derive.command("mono")
+@click.option(
+    "--quantity",
+    type=click.Choice(list(QUANTITIES)),
+    required=True,
+    help="zeta, a2, eta, kappa, mu or D.",
+)
+@click.option("--d", "d", type=click.Choice(["2", "3"]), required=True, help="Dimension.")
+@click.option(
+    "--order", type=click.IntRange(min=1), default=1, show_default=True, help="Sonine order N."
+)
+@click.option("--weight", type=click.Choice(WEIGHTS), default="maxwell", show_default=True)
+@click.option(
+    "--a2-terms", type=click.Choice(["linear", "full"]), default="linear", show_default=True
+)
+@click.option("--latex", is_flag=True, help="Print LaTeX instead of SymPy syntax.")
+@click.option(
+    "--json",
+    "as_json",
+    is_flag=True,
+    help="Print one JSON object: quantity, d, order, weight, expression (SymPy string), latex.",
+)
+def derive_mono(quantity, d, order, weight, a2_terms, latex, as_json) -> None:
+    """Exact rational function of alpha for one coefficient of a monodisperse gas."""
+    import sympy
+
+    from chapman.api import mono_expressions
+    from chapman.spec import MonoSpec
+
+    expr = mono_expressions(MonoSpec(int(d), order, weight), a2_terms)[QUANTITIES[quantity]]
+    if as_json:
+        click.echo(
+            json.dumps(
+                {
+                    "quantity": quantity,
+                    "d": int(d),
+                    "order": order,
+                    "weight": weight,
+                    "expression": str(expr),
+                    "latex": sympy.latex(expr),
+                },
+                sort_keys=True,
+            )
+        )
+    else:
+        click.echo(sympy.latex(expr) if latex else str(expr))
+
+
+def _register_optional_commands() -> None:
+    """Commands of the other layers, imported lazily so the engine never needs them."""
+    try:
+        from chapman.codegen.cli import check_command, generate_command
+    except ImportError:
+        pass
+    else:
+        cli.add_command(generate_command, "generate")
+        cli.add_command(check_command, "check")
+    try:
+        from sim.cli import md
+    except ImportError:
+        pass
+    else:
+        cli.add_command(md, "md")
+
+
+_register_optional_commands()
+
+
+def main(argv: list[str] | None = None) -> None:
+    try:
+        cli.main(args=argv, prog_name="chapman", standalone_mode=False)
+    except click.exceptions.Abort:
+        click.echo("error: aborted", err=True)
+        sys.exit(1)
+    except click.ClickException as err:
+        click.echo(f"error: {err.format_message()}", err=True)
+        sys.exit(2)
+    except ValueError as err:
+        click.echo(f"error: {err}", err=True)
+        sys.exit(2)
+
+
+if __name__ == "__main__":
+    main()
