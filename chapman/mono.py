@@ -304,7 +304,10 @@ _SYSTEMS: dict[tuple, SonineSystem] = {}
 
 
 def get_system(d: int, order: int, weight: str, problem: str) -> SonineSystem:
+    """The Sonine system, from memory, the disk cache, or derived (and then cached)."""
+    from chapman.cache import cached_system
+
     key = (d, order, weight, problem)
     if key not in _SYSTEMS:
-        _SYSTEMS[key] = SonineSystem(d, order, weight, problem)
+        _SYSTEMS[key] = cached_system(d, order, weight, problem)
     return _SYSTEMS[key]

@@ -26,7 +26,7 @@ def test_corrupted_entry_is_detected_and_rebuilt(tmp_path, monkeypatch):
     monkeypatch.setenv("CHAPMAN_CACHE", str(tmp_path))
     spec = MonoSpec(2, 1)
     first = cache.cached_exact(spec)
-    (entry,) = tmp_path.glob("*.json")
+    entry = tmp_path / f"{cache._key(spec, 'linear')}.json"
     data = json.loads(entry.read_text())
     data["payload"]["eta"][0][0] = "12345"  # silently wrong numbers
     entry.write_text(json.dumps(data))
@@ -37,6 +37,15 @@ def test_corrupted_entry_is_detected_and_rebuilt(tmp_path, monkeypatch):
     with pytest.warns(UserWarning, match="corrupted"):
         assert cache.cached_exact(spec) == first
     assert json.loads(entry.read_text())["key"]  # rebuilt entry is whole
+
+
+def test_cached_system_round_trip(tmp_path, monkeypatch):
+    monkeypatch.setenv("CHAPMAN_CACHE", str(tmp_path))
+    fresh = cache.cached_system(3, 3, "hcs", "thermal")  # derives and writes
+    loaded = cache.cached_system(3, 3, "hcs", "thermal")  # reads
+    assert "collision_matrix" in loaded.__dict__  # really served from disk
+    for name in cache.SYSTEM_FIELDS:
+        assert getattr(loaded, name) == getattr(fresh, name)
 
 
 def test_cache_can_be_disabled(tmp_path, monkeypatch):
