@@ -128,27 +128,31 @@ def decompose(
         alpha = sympy.Symbol("alpha")
     if not expr.is_rational_function(alpha):
         raise ValueError(f"coefficient {name!r} is not a rational function of alpha")
-    shifted = sympy.cancel(sympy.together(expr.subs(alpha, 1 - EPS)))
-    numerator, denominator = sympy.fraction(shifted)
+    numerator, denominator = sympy.fraction(sympy.together(expr))
     try:
-        num = sympy.Poly(numerator, EPS, domain=sympy.QQ)
-        den = sympy.Poly(denominator, EPS, domain=sympy.QQ)
-    except sympy.polys.polyerrors.PolynomialError as exc:
-        raise ValueError(f"coefficient {name!r} has non-rational coefficients: {exc}") from None
-    if den.is_zero:
+        polys = [sympy.Poly(part, alpha, domain=sympy.QQ) for part in (numerator, denominator)]
+    except (sympy.polys.polyerrors.PolynomialError, sympy.polys.polyerrors.CoercionFailed):
+        raise ValueError(
+            f"coefficient {name!r} is not a rational function of alpha with rational coefficients"
+        ) from None
+    if polys[1].is_zero:
         raise ValueError(f"coefficient {name!r} has a zero denominator")
-    if num.is_zero:
+    if polys[0].is_zero:
         return Decomposition(Fraction(0), 0, ())
     constant = Fraction(1)
     eps_power = 0
     powers: dict[Factor, int] = {}
-    for poly, sign in ((num, 1), (den, -1)):
+    # Factor in alpha (numerator and denominator separately; common factors cancel in
+    # ``powers``), then substitute alpha = 1 - eps factor by factor: F(1 - eps) is the Taylor
+    # shift F(x + 1) at x = -eps, exact, and irreducibility is preserved.
+    for poly, sign in zip(polys, (1, -1), strict=True):
         content, factors = poly.factor_list()
         constant *= _fraction(content) ** sign
         for factor_poly, multiplicity in factors:
-            coeffs = [_fraction(c) for c in reversed(factor_poly.all_coeffs())]  # ascending
+            shifted = factor_poly.shift(1).all_coeffs()[::-1]  # ascending in x = alpha - 1
+            coeffs = [_fraction(c) * (-1) ** i for i, c in enumerate(shifted)]  # in eps
             if coeffs[0] == 0:
-                # Irreducible with a root at 0: the factor is a multiple of eps itself.
+                # Irreducible with a root at eps = 0: a multiple of eps itself.
                 if len(coeffs) != 2:
                     raise AssertionError("irreducible factor vanishing at 0 must be linear")
                 constant *= coeffs[1] ** (sign * multiplicity)
@@ -185,7 +189,8 @@ def factor_mode(factor: Factor) -> tuple[str, float]:
         [sympy.Rational(c.numerator, c.denominator) for c in reversed(factor.coefficients)],
         EPS,
     )
-    if poly.count_roots(0, sympy.Rational(1) - sympy.Rational(ALPHA_MIN)) > 0:
+    # Exact real-root isolation (continued fractions, fast even at degree ~50).
+    if poly.intervals(inf=0, sup=sympy.Rational(1) - sympy.Rational(ALPHA_MIN)):
         return "dd", float("inf")
     # long double (64-bit mantissa on x86) is accurate enough to estimate a condition number
     # near the 1e1..1e2 decision threshold; exactness is not needed for a threshold test.
