@@ -163,8 +163,7 @@ def _series_value(series: Series, alpha, a2, a2_terms):
 
 @dataclass
 class NumericSystem:
-    """One Sonine system evaluated at one alpha (leading blocks give the lower orders:
-    the basis of order n is the first n functions of the basis of order N)."""
+    """One Sonine system (in the form of ``SonineSystem.moment_form``) at one alpha."""
 
     collision: mpmath.matrix
     drift: mpmath.matrix  # at a2 = 0
@@ -176,8 +175,8 @@ class NumericSystem:
 
     @staticmethod
     def build(system: SonineSystem, alpha, a2, a2_terms) -> NumericSystem:
-        def mat(rows, terms=a2_terms):
-            return mpmath.matrix([[_series_value(e, alpha, a2, terms) for e in r] for r in rows])
+        def mat(rows):
+            return mpmath.matrix([[_series_value(e, alpha, a2, a2_terms) for e in r] for r in rows])
 
         collision, drift, projection = system.moment_form(a2_terms)
         shift = system.shape.drift_shift
@@ -197,16 +196,15 @@ class NumericSystem:
             mpmath.mpf(scale.numerator) / scale.denominator,
         )
 
-    def solve(self, n: int, zeta, zeta0, coupled=None):
-        """Moments y, coefficient, and (projection, operator) at order n <= full order."""
-        proj = self.projection[:n, :n]
-        drift = zeta * self.drift[:n, :n] + zeta0 * self.drift_a2[:n, :n]
-        op = self.collision[:n, :n] + drift / 2 + self.shift * zeta * proj
-        rhs = self.source[:n, 0]
+    def solve(self, zeta, zeta0, coupled=None):
+        """Moments y, the coefficient, and (projection, operator) for the eigenvalues."""
+        drift = zeta * self.drift + zeta0 * self.drift_a2
+        op = self.collision + drift / 2 + self.shift * zeta * self.projection
+        rhs = self.source
         if coupled is not None:
             rhs = rhs + zeta * coupled
-        moments = proj * mpmath.lu_solve(op, rhs)
-        return moments, self.scale * moments[0], (proj, op)
+        moments = self.projection * mpmath.lu_solve(op, rhs)
+        return moments, self.scale * moments[0], (self.projection, op)
 
 
 def min_eigenvalue(mass: mpmath.matrix, op: mpmath.matrix) -> float:
@@ -243,17 +241,16 @@ def evaluate(
         zeta0 = poly_value(hcs.mu(1, 0, 0), al) * 2 / spec.d
         sequences: dict[str, list[float]] = {k: [] for k in _PROBLEM_OF}
         min_eig: dict[str, float] = {}
-        numeric = {
-            key: NumericSystem.build(
-                get_system(spec.d, spec.order, spec.weight, problem), al, a2, a2_terms
-            )
+        systems = {
+            key: get_system(spec.d, spec.order, spec.weight, problem)
             for key, problem in _PROBLEM_OF.items()
         }
         for n in range(1, spec.order + 1):
             moments_a = None
             for key in ("kappa", "mu", "eta", "D"):
+                numeric = NumericSystem.build(systems[key].truncated(n), al, a2, a2_terms)
                 coupled = moments_a if key == "mu" else None
-                moments, value, eig = numeric[key].solve(n, zeta, zeta0, coupled)
+                moments, value, eig = numeric.solve(zeta, zeta0, coupled)
                 if key == "kappa":
                     moments_a = moments
                 sequences[key].append(float(value))
@@ -287,6 +284,15 @@ def _zeta_numeric(hcs: HCSSystem, a_coeffs, alpha, a2_terms):
 
 
 def _diagnose(result: MonoResult, rtol: float) -> None:
+    if (
+        result.weight == "hcs"
+        and result.values["a2"] < 0
+        and min(result.min_eigenvalue.values()) <= 0
+    ):
+        result.reasons.append(
+            "the truncated HCS weight phi_M (1 + a2 S_2) is negative at large c when a2 < 0 "
+            "(alpha > 1/sqrt 2); high orders probe that region: use weight='maxwell'"
+        )
     for key, seq in result.sequences.items():
         if result.min_eigenvalue.get(key, 1.0) <= 0:
             result.converged = False

@@ -176,6 +176,18 @@ class SonineSystem:
             ]
         return [_const_series(maxwell_average(X * ql * src, self.d)) for ql in self.polynomials]
 
+    def truncated(self, n: int) -> SonineSystem:
+        """The same system at order n <= order: the leading blocks (nested bases)."""
+        if n == self.order:
+            return self
+        if not 1 <= n <= self.order:
+            raise ValueError(f"order must be in 1..{self.order}, got {n}")
+        small = SonineSystem(self.d, n, self.weight, self.problem)
+        for name in ("collision_matrix", "drift_matrix", "mass_matrix"):
+            small.__dict__[name] = [row[:n] for row in getattr(self, name)[:n]]
+        small.__dict__["source"] = self.source[:n]
+        return small
+
     @property
     def functional_sign(self) -> int:
         """The coefficient is prefactor * sign * y_0 with y = M x the moments of the solution.

@@ -25,3 +25,25 @@ def test_breakdown_at_strong_inelasticity_is_reported(d):
     # the failure signal of the standard family: the truncated operator loses positivity
     assert min(result.min_eigenvalue.values()) < 0
     assert any("kappa" in reason for reason in result.reasons)
+
+
+@pytest.mark.parametrize("weight", ["maxwell", "hcs"])
+def test_numeric_sequence_equals_exact_orders(weight):
+    # each entry N of the numeric sequence is the order-N system, not a block of a higher one
+    import mpmath
+
+    from chapman.mono import derive_exact
+
+    result = evaluate(MonoSpec(2, 4, weight), 0.6, warn=False)
+    for n in (1, 2, 3, 4):
+        exact = derive_exact(MonoSpec(2, n, weight))
+        for key in ("eta", "kappa", "mu", "D"):
+            value = float(exact[key].evaluate(mpmath.mpf(0.6)))
+            assert result.sequences[key][n - 1] == pytest.approx(value, rel=1e-12), (n, key)
+
+
+def test_hcs_family_flags_its_non_positive_weight():
+    # a2 < 0 above alpha = 1/sqrt(2): phi_M (1 + a2 S_2) < 0 at large c, seen by high orders
+    with pytest.warns(ConvergenceWarning):
+        result = evaluate(MonoSpec(2, 12, "hcs"), 0.9)
+    assert any("HCS weight" in reason for reason in result.reasons)
