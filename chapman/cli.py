@@ -133,6 +133,95 @@ def coeffs_mono(
     click.echo(f"  converged: {status}")
 
 
+POSITIVE = click.FloatRange(min=0, min_open=True)
+RESTITUTION = click.FloatRange(0, 1, min_open=True)
+
+
+def _mixture_options(func):
+    for name, help_text in (
+        ("--a12", "Restitution 1-2, 0 < a12 <= 1."),
+        ("--s2", "Diameter of species 2 (> 0)."),
+        ("--s1", "Diameter of species 1 (> 0)."),
+        ("--m2", "Mass of species 2 (> 0)."),
+        ("--m1", "Mass of species 1 (> 0)."),
+    ):
+        kind = RESTITUTION if name == "--a12" else POSITIVE
+        func = click.option(name, type=kind, required=True, help=help_text)(func)
+    func = click.option("--d", "d", type=click.Choice(["2", "3"]), required=True)(func)
+    return func
+
+
+@coeffs.command("mixture-hcs")
+@_mixture_options
+@click.option("--x1", type=click.FloatRange(0, 1), required=True, help="Mole fraction of 1.")
+@click.option("--a11", type=RESTITUTION, required=True, help="Restitution 1-1.")
+@click.option("--a22", type=RESTITUTION, required=True, help="Restitution 2-2.")
+@click.option("--n", "density", type=POSITIVE, default=1.0, show_default=True)
+@click.option("--T", "temperature", type=POSITIVE, default=1.0, show_default=True)
+@click.option(
+    "--json",
+    "as_json",
+    is_flag=True,
+    help="Print one JSON object: gamma (T1/T2), T1_over_T, T2_over_T, zeta (cooling "
+    "rate at the given n and T, physical units).",
+)
+def coeffs_mixture_hcs(d, m1, m2, s1, s2, a12, x1, a11, a22, density, temperature, as_json) -> None:
+    """Binary mixture HCS at Maxwellian order: temperature ratio and cooling rate."""
+    from chapman.mixture.hcs import BinaryMixture, temperature_ratio
+
+    hcs = temperature_ratio(
+        BinaryMixture(int(d), m1, m2, s1, s2, x1, a11, a22, a12), density, temperature
+    )
+    payload = {
+        "gamma": hcs.gamma,
+        "T1_over_T": hcs.temperature_ratios[0],
+        "T2_over_T": hcs.temperature_ratios[1],
+        "zeta": hcs.zeta,
+    }
+    _emit(payload, as_json)
+
+
+@coeffs.command("tracer")
+@_mixture_options
+@click.option("--a22", type=RESTITUTION, required=True, help="Restitution of the host gas.")
+@click.option("--order", type=click.IntRange(min=1), default=4, show_default=True)
+@click.option(
+    "--n", "density", type=POSITIVE, default=1.0, show_default=True, help="Host number density."
+)
+@click.option(
+    "--T", "temperature", type=POSITIVE, default=1.0, show_default=True, help="Host temperature."
+)
+@click.option(
+    "--json",
+    "as_json",
+    is_flag=True,
+    help="Print one JSON object: D (tracer diffusion, physical units, j1 = -D grad "
+    "n1), sequence (N = 1..order), D_over_first, gamma (T1/T), zeta, order.",
+)
+def coeffs_tracer(d, m1, m2, s1, s2, a12, a22, order, density, temperature, as_json) -> None:
+    """Diffusion of a tracer (species 1) in a cooling host gas (species 2), Sonine order N."""
+    from chapman.mixture.tracer import tracer_diffusion
+
+    result = tracer_diffusion(int(d), m1, m2, s1, s2, a12, a22, order, density, temperature)
+    payload = {
+        "D": result.D,
+        "sequence": result.sequence,
+        "D_over_first": result.D / result.sequence[0],
+        "gamma": result.gamma,
+        "zeta": result.zeta,
+        "order": order,
+    }
+    _emit(payload, as_json)
+
+
+def _emit(payload: dict, as_json: bool) -> None:
+    if as_json:
+        click.echo(json.dumps(payload, sort_keys=True))
+        return
+    for key, value in payload.items():
+        click.echo(f"  {key:>12} = {value}")
+
+
 def _plot_sequences(result, path: str) -> None:
     import matplotlib
 

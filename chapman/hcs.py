@@ -81,6 +81,8 @@ class HCSSystem:
 
     def linear_exact(self) -> list[RationalFunction]:
         """a_2..a_{K+1} of the linear truncation as exact rational functions of alpha."""
+        if not self.indices:
+            return []
         rows, rhs = self._linear_rows()
         matrix = [[RationalFunction.make(e) for e in row] for row in rows]
         return solve_exact(matrix, [RationalFunction.make(e) for e in rhs])
@@ -135,6 +137,8 @@ class HCSSystem:
     def numeric(self, alpha: float, truncation: str = "linear") -> list[mpmath.mpf]:
         """a_2..a_{K+1} at one alpha; the quadratic truncation starts Newton from the linear one."""
         al = mpmath.mpf(alpha)
+        if not self.indices:
+            return []
         rows, rhs = self._linear_rows()
         matrix = mpmath.matrix([[poly_value(e, al) for e in row] for row in rows])
         linear = mpmath.lu_solve(matrix, mpmath.matrix([poly_value(e, al) for e in rhs]))

@@ -104,7 +104,7 @@ def derive_exact(spec: MonoSpec, a2_terms: str = "linear") -> dict[str, Rational
         )
     hcs = HCSSystem(spec.d, spec.hcs_cumulants)
     a_coeffs = hcs.linear_exact()
-    a2 = a_coeffs[0]
+    a2 = a_coeffs[0] if a_coeffs else RationalFunction.make(0)
     zeta = hcs.cooling_rate_exact(a_coeffs, a2_terms)
     zeta0 = RationalFunction.make(hcs.mu(1, 0, 0)) * _rational(Fraction(2, spec.d))
     out = {"zeta": zeta, "a2": a2}
@@ -236,7 +236,7 @@ def evaluate(
         al = mpmath.mpf(alpha)
         hcs = HCSSystem(spec.d, spec.hcs_cumulants)
         a_coeffs = hcs.numeric(alpha, spec.hcs_truncation)
-        a2 = a_coeffs[0]
+        a2 = a_coeffs[0] if a_coeffs else mpmath.mpf(0)
         zeta = _zeta_numeric(hcs, a_coeffs, al, a2_terms)
         zeta0 = poly_value(hcs.mu(1, 0, 0), al) * 2 / spec.d
         sequences: dict[str, list[float]] = {k: [] for k in _PROBLEM_OF}

@@ -49,7 +49,8 @@ class MonoSpec:
 
     d: 2 or 3.  order: number of Sonine terms N in each Chapman–Enskog function.
     weight: 'maxwell' (standard Sonine family) or 'hcs' (modified family, HCS weight).
-    hcs_cumulants: number of HCS Sonine coefficients a2..a_{K+1} kept (1: a2 only).
+    hcs_cumulants: number K of HCS Sonine coefficients a2..a_{K+1} kept (1: a2 only;
+        0: Maxwellian reference state, a2 = 0, the "Maxwellian order" of the literature).
     hcs_truncation: 'linear' (van Noije–Ernst) or 'quadratic' (Brilliantov–Pöschel).
     """
 
@@ -63,7 +64,12 @@ class MonoSpec:
         check_dimension(self.d)
         check_order(self.order)
         check_choice(self.weight, WEIGHTS, "weight")
-        check_order(self.hcs_cumulants, "hcs_cumulants")
+        if (
+            isinstance(self.hcs_cumulants, bool)
+            or not isinstance(self.hcs_cumulants, int)
+            or self.hcs_cumulants < 0
+        ):
+            raise ValueError(f"hcs_cumulants must be an integer >= 0, got {self.hcs_cumulants!r}")
         check_choice(self.hcs_truncation, HCS_TRUNCATIONS, "hcs_truncation")
 
     def label(self) -> str:

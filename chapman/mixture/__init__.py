@@ -1,6 +1,7 @@
-"""Binary mixtures: collision integrals between unlike species and the HCS (first stage).
+"""Binary mixtures: collision integrals between unlike species, HCS, tracer diffusion.
 
-Status: the pair collision integrals (``pair.py``) and the homogeneous cooling state at
-Maxwellian order (``hcs.py``: partial temperatures, cooling rates) exist; the Chapman–Enskog
-systems of the mixture (issue 4) are still to be built on them.
+Status: the pair collision integrals (``pair.py``), the homogeneous cooling state at
+Maxwellian order (``hcs.py``: partial temperatures, cooling rate) and tracer diffusion at any
+Sonine order (``tracer.py``, the x1 -> 0 limit) exist; the full Garzó–Dufty Chapman–Enskog
+systems of the mixture at finite x1 (issue 4) are still to be built on them.
 """
