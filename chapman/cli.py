@@ -214,6 +214,67 @@ def coeffs_tracer(d, m1, m2, s1, s2, a12, a22, order, density, temperature, as_j
     _emit(payload, as_json)
 
 
+@coeffs.command("mixture")
+@_mixture_options
+@click.option("--x1", type=click.FloatRange(0, 1), required=True, help="Mole fraction of 1.")
+@click.option("--a11", type=RESTITUTION, required=True, help="Restitution 1-1.")
+@click.option("--a22", type=RESTITUTION, required=True, help="Restitution 2-2.")
+@click.option(
+    "--order",
+    type=click.IntRange(min=1),
+    default=2,
+    show_default=True,
+    help="Sonine order N: vector terms k = 0..N, tensor terms k = 0..N-1.",
+)
+@click.option(
+    "--n", "density", type=POSITIVE, default=1.0, show_default=True, help="Total number density."
+)
+@click.option(
+    "--T",
+    "temperature",
+    type=POSITIVE,
+    default=1.0,
+    show_default=True,
+    help="Mixture temperature T = x1 T1 + x2 T2.",
+)
+@click.option(
+    "--rtol",
+    type=float,
+    default=1e-2,
+    show_default=True,
+    help="Relative change between orders above which converged is false.",
+)
+@click.option(
+    "--json",
+    "as_json",
+    is_flag=True,
+    help="Print one JSON object with physical values at the given n, T: gamma "
+    "(T1/T2), zeta, D, Dp, Dprime, Ddoubleprime, L, lambda, eta, order, "
+    "converged, reasons. Fluxes: j1 = -(m1 m2 n/rho) D grad x1 - (rho/p) Dp "
+    "grad p - (rho/T) Dprime grad T; q = -T^2 Ddoubleprime grad x1 - L grad p "
+    "- lambda grad T; P = p I - eta (grad u + grad u^T - (2/d) I div u).",
+)
+def coeffs_mixture(
+    d, m1, m2, s1, s2, a12, x1, a11, a22, order, density, temperature, rtol, as_json
+) -> None:
+    """Binary mixture: Navier–Stokes mass, heat and momentum flux coefficients (Maxwellian
+    reference states at the HCS temperatures)."""
+    from chapman.mixture.hcs import BinaryMixture
+    from chapman.mixture.transport import mixture_transport
+
+    mix = BinaryMixture(int(d), m1, m2, s1, s2, x1, a11, a22, a12)
+    result = mixture_transport(mix, order, density, temperature, rtol=rtol)
+    payload = {
+        **result.values,
+        "gamma": result.gamma,
+        "zeta": result.zeta,
+        "order": order,
+        "converged": result.converged,
+        "reasons": result.reasons,
+    }
+    _emit(payload, as_json)
+
+
 def _emit(payload: dict, as_json: bool) -> None:
     if as_json:
         click.echo(json.dumps(payload, sort_keys=True))

@@ -71,7 +71,7 @@ def _perpendicular_table(d: int):
     return moment
 
 
-def _tensor_pair(rank: int, d: int, trial_on: int) -> tuple[fmpq_mpoly, fmpq_mpoly]:
+def tensor_contractions(rank: int, d: int, trial_on: int) -> tuple[fmpq_mpoly, fmpq_mpoly]:
     """Contracted tensor factors (gain, loss) of trial(c_j) with test(c1'), test(c1)."""
     if rank == RANK_SCALAR:
         return fmpq_mpoly_one(), fmpq_mpoly_one()
@@ -96,7 +96,7 @@ def monomial_integral(i: int, j: int, l: int, rank: int, d: int, trial_on: int) 
     Every integral is a combination of these; computing them once per (i, j, l) keeps the
     expansions small (Sonine polynomials would multiply the number of terms per element).
     """
-    gain_tensor, loss_tensor = _tensor_pair(rank, d, trial_on)
+    gain_tensor, loss_tensor = tensor_contractions(rank, d, trial_on)
     weight = X1**i * X2**j
     integrand = weight * (gain_tensor * X1_POST**l - loss_tensor * X1**l)
     return expectation(integrand, d).get(0, fmpq_poly(0))

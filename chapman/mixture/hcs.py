@@ -120,6 +120,13 @@ def temperature_ratio(mix: BinaryMixture, n: float = 1.0, temperature: float = 1
 
 
 def _temperature_ratio(mix: BinaryMixture, n: float, temperature: float) -> MixtureHCS:
+    t1, t2, zeta = hcs_state(mix, n, temperature)
+    temp = mpmath.mpf(temperature)
+    return MixtureHCS(float(t1 / t2), (float(t1 / temp), float(t2 / temp)), float(zeta))
+
+
+def hcs_state(mix: BinaryMixture, n, temperature) -> tuple[mpmath.mpf, mpmath.mpf, mpmath.mpf]:
+    """Partial temperatures T1, T2 and the cooling rate, at the working precision."""
     x1 = mix.fraction(0)
     x2 = mix.fraction(1)
     temp = mpmath.mpf(temperature)
@@ -139,4 +146,4 @@ def _temperature_ratio(mix: BinaryMixture, n: float, temperature: float) -> Mixt
         log_gamma = mpmath.findroot(mismatch, _bracket(mismatch), solver="illinois")
     t1, t2 = temps(log_gamma)
     zeta = partial_cooling_rates(mix, (t1, t2), n)[0]
-    return MixtureHCS(float(t1 / t2), (float(t1 / temp), float(t2 / temp)), float(zeta))
+    return t1, t2, zeta

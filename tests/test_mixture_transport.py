@@ -1,0 +1,62 @@
+"""Navier–Stokes coefficients of binary mixtures: consistency with the monodisperse engine,
+with the independent tracer solver, and exact relations of elastic mixtures."""
+
+import warnings
+
+import mpmath
+import pytest
+
+from chapman.mixture.hcs import BinaryMixture
+from chapman.mixture.tracer import tracer_diffusion
+from chapman.mixture.transport import mixture_transport
+from chapman.mono import evaluate
+from chapman.spec import MonoSpec
+
+
+@pytest.mark.parametrize("order", [1, 2, 3])
+@pytest.mark.parametrize("d", [2, 3])
+def test_two_identical_species_are_the_monodisperse_gas(d, order):
+    mix = mixture_transport(BinaryMixture(d, 1.0, 1.0, 1.0, 1.0, 0.5, 0.7, 0.7, 0.7), order)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        mono = evaluate(MonoSpec(d, order + 1, hcs_cumulants=0), 0.7)  # Maxwellian reference
+    eta0 = float((d + 2) * mpmath.gamma(d / 2) / (8 * mpmath.pi ** ((d - 1) / 2)))  # n=m=T=1
+    kappa0 = d * (d + 2) / (2 * (d - 1)) * eta0
+    v = mix.values
+    # tolerance: both solve in 30+ digit arithmetic; 1e-11 allows for the finite-difference
+    # derivative d(ln zeta)/dx1 (step 1e-8), which multiplies terms that cancel here
+    assert v["eta"] == pytest.approx(mono.sequences["eta"][order - 1] * eta0, rel=1e-11)
+    # q = -kappa grad T - mu grad n and grad p = T grad n + n grad T:
+    # mu = T L, kappa = lambda + n L
+    assert v["L"] == pytest.approx(mono.sequences["mu"][order - 1] * kappa0, rel=1e-11)
+    assert v["lambda"] + v["L"] == pytest.approx(
+        mono.sequences["kappa"][order - 1] * kappa0, rel=1e-11
+    )
+    # the mutual diffusion of identical species is self-diffusion (one more Sonine term here)
+    assert v["D"] == pytest.approx(mono.sequences["D"][order] * eta0, rel=1e-11)
+    for key in ("Dp", "Dprime", "Ddoubleprime"):  # no driving force between identical species
+        assert abs(v[key]) < 1e-20
+
+
+def test_tracer_limit_is_the_tracer_solver():
+    # the tracer solver assembles its own (single-species) system; x1 -> 0 must meet it
+    mix = mixture_transport(BinaryMixture(3, 4.0, 1.0, 1.5, 1.0, 1e-8, 0.8, 0.9, 0.7), 2)
+    tracer = tracer_diffusion(3, 4.0, 1.0, 1.5, 1.0, a12=0.7, a22=0.9, order=3)
+    assert mix.values["D"] == pytest.approx(tracer.D, rel=1e-6)  # O(x1) corrections
+
+
+@pytest.mark.parametrize("d", [2, 3])
+def test_elastic_pressure_diffusion_is_fixed_by_mutual_diffusion(d):
+    # Elastic mixtures (Chapman & Cowling, sec. 8.1): the grad p source is the grad x1
+    # source times x1 x2 n (m2 - m1)/(rho p), so D_p = x1 x2 m1 m2 (m2 - m1) n^2 D / rho^3.
+    m1, m2, x1, n = 3.0, 1.0, 0.3, 1.0
+    v = mixture_transport(BinaryMixture(d, m1, m2, 1.0, 1.2, x1, 1, 1, 1), 2).values
+    rho = n * (x1 * m1 + (1 - x1) * m2)
+    expected = x1 * (1 - x1) * m1 * m2 * (m2 - m1) * n**2 * v["D"] / rho**3
+    assert v["Dp"] == pytest.approx(expected, rel=1e-12)
+
+
+def test_heavy_species_goes_to_the_cold_side():
+    # elastic hard spheres: the heavier species has a positive thermal diffusion coefficient
+    v = mixture_transport(BinaryMixture(3, 3.0, 1.0, 1.0, 1.0, 0.5, 1, 1, 1), 2).values
+    assert v["Dprime"] > 0 and v["D"] > 0 and v["lambda"] > 0 and v["eta"] > 0
