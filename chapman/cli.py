@@ -370,6 +370,12 @@ def _register_optional_commands() -> None:
         pass
     else:
         cli.add_command(md, "md")
+    try:
+        from solvers.cli import scene
+    except ImportError:
+        pass
+    else:
+        cli.add_command(scene, "scene")
 
 
 _register_optional_commands()

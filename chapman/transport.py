@@ -159,22 +159,8 @@ class SonineSystem:
     @cached_property
     def source(self) -> list[Series]:
         """int psi_l (source) dc with phi0 = phi_M h, h = 1 + a2 S_2."""
-        h = hcs_polynomial(self.d)
-        dh = derivative_x(h)
-        tt = self._contraction()
-        if self.problem == "thermal":
-            src = fmpq(1, 2) * (self.d * h + 2 * (X - 1) * (dh - h))
-        elif self.problem == "density":
-            src = -dh
-        elif self.problem == "shear":
-            src = 2 * (dh - h)  # 2 phi0'(x) R(c), with phi0' = phi_M (h' - h)
-        else:
-            src = -h
-        if self.problem == "shear":
-            return [
-                _const_series(maxwell_average(tt * ql * src, self.d)) for ql in self.polynomials
-            ]
-        return [_const_series(maxwell_average(X * ql * src, self.d)) for ql in self.polynomials]
+        density = source_density(self.problem, self.d)
+        return [_const_series(maxwell_average(density * ql, self.d)) for ql in self.polynomials]
 
     def truncated(self, n: int) -> SonineSystem:
         """The same system at order n <= order: the leading blocks (nested bases)."""
@@ -238,6 +224,20 @@ class SonineSystem:
 
 
 SeriesMatrix = list[list[Series]]
+
+
+def source_density(problem: str, d: int):
+    """T(c):src(c)/phi_M as a polynomial in x and a2: its Maxwell average against a test
+    polynomial q(x) is the projection of the source on T(c) q(c^2)."""
+    h = hcs_polynomial(d)
+    dh = derivative_x(h)
+    if problem == "thermal":
+        return X * fmpq(1, 2) * (d * h + 2 * (X - 1) * (dh - h))
+    if problem == "density":
+        return X * (-dh)
+    if problem == "shear":
+        return fmpq(d - 1, d) * X**2 * 2 * (dh - h)  # 2 phi0'(x) R(c), phi0' = phi_M (h' - h)
+    return X * (-h)
 
 
 def _constant_matrices(matrix: SeriesMatrix) -> dict[int, flint.fmpq_mat]:

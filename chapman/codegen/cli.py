@@ -66,7 +66,9 @@ Unknown keys are errors.
   versions         {"chapman": ..., "sympy": ...} written into the headers
   modules          one object per module: module, file, key, spec (as_dict),
                    written, seconds_expressions (engine), seconds_render,
-                   factors {plain, double_double}, values {name: value at alpha}
+                   factors {plain, roots, double_double} (evaluation modes),
+                   error_bound (a-priori relative error bound, worst coefficient),
+                   values {name: value at alpha}
 """
 
 
@@ -91,7 +93,7 @@ def _select_specs(config: str | None, options: dict[str, Any]) -> list[MonoSpec]
 
 def _spec_options(function: Any) -> Any:
     options = [
-        click.option("--config", "config", type=click.Path(dir_okay=False), default=None,
+        click.option("--config", "config", type=click.Path(), default=None,
                      help="TOML file listing the specs (schema above / docs/codegen.md)."),
         click.option("--family", default=None, help="Family of the specs: mono."),
         click.option("--dim", "d", type=int, multiple=True, help="Dimension d (2 or 3)."),
@@ -101,7 +103,7 @@ def _spec_options(function: Any) -> Any:
                      help="Number of HCS cumulants kept (default 1)."),
         click.option("--hcs-truncation", multiple=True,
                      help="HCS truncation: linear (default) or quadratic."),
-        click.option("--out", "out", type=click.Path(file_okay=False), default=None,
+        click.option("--out", "out", type=click.Path(), default=None,
                      help="Output folder (default: the package folder coeffs_generated/)."),
         click.option("--provider", default=None, metavar="MODULE:FUNCTION",
                      help="Expression provider (default chapman.api:mono_expressions)."),
@@ -158,8 +160,6 @@ def generate_command(
     options = {"family": family, "d": d, "order": order, "weight": weight,
                "hcs_cumulants": hcs_cumulants, "hcs_truncation": hcs_truncation}
     try:
-        if not 0.0 < probe_alpha <= 1.0:
-            raise ValueError(f"--alpha must be in (0, 1], got {probe_alpha!r}")
         specs = _select_specs(config, options)
         report = generate(
             specs,

@@ -15,8 +15,23 @@ from fractions import Fraction
 
 import sympy
 
-from chapman.codegen.printer import cse_assignments, float_literal, horner_lines, horner_source
-from chapman.codegen.rational import Decomposition, Factor, alpha_symbol, decompose, factor_mode
+from chapman.codegen._init_template import TEXT as INIT_TEXT
+from chapman.codegen.printer import (
+    SourcePrinter,
+    cse_program,
+    float_literal,
+    horner_lines,
+    horner_source,
+    program_slice,
+)
+from chapman.codegen.rational import (
+    Decomposition,
+    Factor,
+    FactorPlan,
+    alpha_symbol,
+    decompose,
+    plan_factor,
+)
 from chapman.spec import MonoSpec
 
 __all__ = [
@@ -35,15 +50,17 @@ FORMAT_VERSION = 1
 #: Line length of the generated code (the project's ruff configuration allows 100).
 WIDTH = 99
 
-#: Names the generated module defines itself; a coefficient may not use them.
+#: Names the generated module (or the registry's Coefficients object) defines itself; a
+#: coefficient may not use them.
 RESERVED = frozenset(
     {"SPEC", "KEY", "COEFFICIENTS", "all_coefficients", "numba", "np", "e", "e_lo", "alpha"}
+    | {"all", "names", "spec", "key", "module"}
 )
 
 DESCRIPTIONS = {
     "cooling_rate": "Reduced cooling rate zeta* of the homogeneous cooling state.",
-    "hcs_a2": "Fourth cumulant a2 of the homogeneous cooling state distribution.",
-    "hcs_a3": "Sixth cumulant a3 of the homogeneous cooling state distribution.",
+    "hcs_a2": "Sonine coefficient a2 (kurtosis) of the homogeneous cooling state.",
+    "hcs_a3": "Sonine coefficient a3 of the homogeneous cooling state.",
     "shear_viscosity": "Reduced shear viscosity eta*.",
     "thermal_conductivity": "Reduced thermal conductivity kappa*.",
     "heat_flux_density_coefficient": "Reduced heat-flux (density gradient) coefficient mu*.",
@@ -99,8 +116,21 @@ class ModuleSource:
     text: str
     coefficients: tuple[str, ...]
     decompositions: Mapping[str, Decomposition]
-    dd_factors: int
     plain_factors: int
+    root_factors: int
+    dd_factors: int
+    worst_bound: float
+
+
+def _command_lines(command: str) -> list[str]:
+    """The command, indented, split before ``--hcs-`` with a shell continuation if long."""
+    line = f"    {command}"
+    cut = command.find(" --hcs-")
+    if len(line) <= WIDTH or cut < 0:
+        return [line]
+    # A backslash-newline inside the docstring is a string continuation for Python and a
+    # line continuation for the shell, so the command copies correctly either way.
+    return [f"    {command[:cut]} \\", f"        {command[cut + 1:]}"]
 
 
 def _check_names(names: Sequence[str]) -> None:
@@ -241,6 +271,45 @@ def _horner_dd(hi, lo, e_hi, e_lo):
         r_hi = s + s_err
         r_lo = s_err - (r_hi - s)
     return r_hi + r_lo
+
+
+@numba.njit(cache=True)
+def _linear_product(s, e):
+    """prod(1 - s_j e) over the real roots 1/s_j of a factor."""
+    r = 1.0
+    for j in range(len(s)):
+        r *= 1.0 - s[j] * e
+    return r
+
+
+@numba.njit(cache=True)
+def _linear_product_dd(s_hi, s_lo, e_hi, e_lo):
+    """prod(1 - s_j e) for real roots 1/s_j in or near the alpha range.
+
+    1 - s_j e is formed in double-double (s_j and e both carry a low part), so the factor
+    keeps its relative accuracy next to its zero.
+    """
+    r = 1.0
+    for j in range(len(s_hi)):
+        p, p_err = _two_prod(s_hi[j], e_hi)
+        p_err += s_hi[j] * e_lo + s_lo[j] * e_hi
+        t, t_err = _two_sum(1.0, -p)
+        r *= t + (t_err - p_err)
+    return r
+
+
+@numba.njit(cache=True)
+def _quadratic_product(p, q, e):
+    """prod((1 - p_j e)^2 + (q_j e)^2) over complex root pairs 1/(p_j +- i q_j).
+
+    A sum of two squares: no cancellation, whatever the sign of the coefficients.
+    """
+    r = 1.0
+    for j in range(len(p)):
+        t = 1.0 - p[j] * e
+        v = q[j] * e
+        r *= t * t + v * v
+    return r
 '''
 
 
@@ -250,9 +319,27 @@ def _dd_split(value: Fraction) -> tuple[str, str]:
     return float_literal(Fraction(hi)), float_literal(lo)
 
 
-def _factor_code(index: int, factor: Factor, mode: str) -> tuple[list[str], list[str]]:
+def _factor_code(index: int, factor: Factor, plan: FactorPlan) -> tuple[list[str], list[str]]:
     """(module-level constants, kernel statements) computing ``f{index}``."""
     name = f"f{index}"
+    mode = plan.mode
+    if mode == "roots":
+        constants: list[str] = []
+        calls = []
+        if plan.quad_p:
+            constants += _pack([float_literal(Fraction(v)) for v in plan.quad_p], f"_F{index}_P = ")
+            constants += _pack([float_literal(Fraction(v)) for v in plan.quad_q], f"_F{index}_Q = ")
+            calls.append(f"_quadratic_product(_F{index}_P, _F{index}_Q, e)")
+        if plan.linear:
+            constants += _pack([float_literal(Fraction(v)) for v in plan.linear], f"_F{index}_S = ")
+            calls.append(f"_linear_product(_F{index}_S, e)")
+        if plan.linear_dd:
+            his = [float_literal(Fraction(hi)) for hi, _ in plan.linear_dd]
+            los = [float_literal(Fraction(lo)) for _, lo in plan.linear_dd]
+            constants += _pack(his, f"_F{index}_SH = ") + _pack(los, f"_F{index}_SL = ")
+            calls.append(f"_linear_product_dd(_F{index}_SH, _F{index}_SL, e, e_lo)")
+        # one call per statement keeps lines short; the product order is fixed anyway
+        return constants, [f"{name} = {calls[0]}"] + [f"{name} *= {call}" for call in calls[1:]]
     if mode == "dd":
         pairs = [_dd_split(c) for c in reversed(factor.coefficients)]
         constants = _pack([hi for hi, _ in pairs], f"_F{index}_HI = ")
@@ -279,29 +366,40 @@ def _combination(decomposition: Decomposition, factor_index: Mapping[Factor, int
 
 def _kernel(
     name: str,
-    exprs: Sequence[sympy.Expr],
-    used: Sequence[int],
+    program: tuple[list[tuple[sympy.Symbol, sympy.Expr]], list[sympy.Expr]],
+    outputs: Sequence[int],
     factor_lines: Mapping[int, list[str]],
-    dd: bool,
+    needs_e_lo: set[int],
     tuple_result: bool,
     doc: str,
 ) -> list[str]:
+    """A scalar kernel computing ``outputs`` (indices into the CSE program's results).
+
+    Every kernel is a slice of one CSE program over all coefficients, so a coefficient's
+    own kernel and ``all_coefficients`` perform the same operations: bitwise equal values.
+    """
+    replacements, reduced = program
+    results = [reduced[k] for k in outputs]
+    assignments, inputs = program_slice(replacements, results)
+    used = sorted(int(str(s)[1:]) for s in inputs if str(s).startswith("f"))
     lines = ["", "", "@numba.njit(cache=True)", f"def {name}(alpha):", f'    """{doc}"""']
-    lines.append("    e = 1.0 - alpha")
-    if dd:
+    if used or any(str(symbol) == "e" for symbol in inputs):  # constants need no e
+        lines.append("    e = 1.0 - alpha")
+    if any(index in needs_e_lo for index in used):
         lines.append("    # exact rounding error of e (TwoSum with |1| >= |alpha|)")
         lines.append("    e_lo = (1.0 - e) - alpha")
     for index in used:
         lines.extend("    " + line for line in factor_lines[index])
-    assignments, results = cse_assignments(exprs, prefix="x")
+    printer = SourcePrinter()
     for target, value in assignments:
-        lines.extend(_wrap(f"{target} = ", value, "    "))
+        lines.extend(_wrap(f"{target} = ", printer.doprint(value), "    "))
+    texts = [printer.doprint(result) for result in results]
     if tuple_result:
         lines.append("    return (")
-        lines.extend(f"        {result}," for result in results)
+        lines.extend(f"        {text}," for text in texts)
         lines.append("    )")
     else:
-        lines.extend(_wrap("return ", results[0], "    "))
+        lines.extend(_wrap("return ", texts[0], "    "))
     return lines
 
 
@@ -322,12 +420,17 @@ def render_module(
         key=Factor.sort_key,
     )
     factor_index = {factor: i for i, factor in enumerate(factors)}
-    modes = {factor_index[f]: factor_mode(f)[0] for f in factors}
+    plans = {factor_index[f]: plan_factor(f) for f in factors}
+    _meet_budget(decompositions, factor_index, plans)
+    modes = {index: plan.mode for index, plan in plans.items()}
+    needs_e_lo = {
+        index for index, plan in plans.items() if plan.mode == "dd" or plan.linear_dd
+    }
     constants: list[str] = []
     factor_lines: dict[int, list[str]] = {}
     for factor in factors:
         index = factor_index[factor]
-        const_lines, lines = _factor_code(index, factor, modes[index])
+        const_lines, lines = _factor_code(index, factor, plans[index])
         constants.extend(const_lines)
         factor_lines[index] = lines
 
@@ -341,20 +444,21 @@ def render_module(
         "Spec (as_dict):",
         *_literal(spec_dict, indent="    "),
         f"Key: {spec.key()}",
-        f"Regenerate: {regenerate_command(spec)}",
-        "    (DIR is the folder holding this file.)",
+        "Regenerate (DIR is the folder holding this file):",
+        *_command_lines(regenerate_command(spec)),
     ]
     if default_set:
         header += [
-            "    This module belongs to the default set, which `chapman generate` (no arguments)",
-            "    rewrites in the package folder coeffs_generated/.",
+            "Default set: `chapman generate` (no arguments) rewrites this module in the",
+            "package folder coeffs_generated/.",
         ]
     header += [
         "",
         "Each coefficient is f(alpha) = C * e**k * prod_j f_j(e)**m_j with e = 1 - alpha and",
         "irreducible polynomials f_j (see chapman/codegen/rational.py): the zero or pole at",
-        "alpha = 1 is the exact power e**k, and the f_j are evaluated by Horner's rule, in",
-        "double-double arithmetic (_horner_dd) where double precision could lose digits.",
+        "alpha = 1 is the exact power e**k.  Each f_j is evaluated by Horner's rule when that",
+        "is well conditioned, else as a product over its roots (no cancellation when the",
+        "roots are away from the alpha range), else by double-double Horner (_horner_dd).",
         "Every public function accepts a float or a numpy array of alpha in (0, 1].",
         '"""',
         "",
@@ -367,25 +471,27 @@ def render_module(
     lines.append(f'KEY = "{spec.key()}"')
     lines += _literal(tuple(names), head="COEFFICIENTS = ")
     if constants:
-        lines += ["", "# Double-double coefficients of ill-conditioned factors, highest first."]
+        lines += [
+            "",
+            "# Factor data: _Fj_HI/_Fj_LO double-double Horner coefficients (highest degree",
+            "# first); _Fj_P/_Fj_Q complex and _Fj_S real inverse roots of the product form.",
+        ]
         lines += constants
     lines += _HELPERS.rstrip("\n").split("\n")
 
-    any_dd = any(mode == "dd" for mode in modes.values())
-    combos = {name: _combination(decompositions[name], factor_index) for name in names}
-    for name in names:
-        used = [factor_index[f] for f, _ in decompositions[name].factors]
-        dd = any(modes[i] == "dd" for i in used)
-        lines += _kernel(f"_{name}", [combos[name]], used, factor_lines, dd, False,
+    # One CSE program over all coefficients (shared factors and shared sub-products).
+    program = cse_program([_combination(decompositions[name], factor_index) for name in names])
+    for k, name in enumerate(names):
+        lines += _kernel(f"_{name}", program, [k], factor_lines, needs_e_lo, False,
                          f"Scalar kernel of {name}.")
     lines += _kernel(
         "_all",
-        [combos[name] for name in names],
-        list(range(len(factors))),
+        program,
+        list(range(len(names))),
         factor_lines,
-        any_dd,
+        needs_e_lo,
         True,
-        "Scalar kernel of all_coefficients: factors shared between coefficients once.",
+        "Scalar kernel of all_coefficients: every factor and sub-product computed once.",
     )
     for name in names:
         doc = DESCRIPTIONS.get(name, f"Coefficient {name}.")
@@ -425,14 +531,69 @@ def render_module(
         "    return out",
     ]
     text = "\n".join(lines) + "\n"
-    dd_count = sum(mode == "dd" for mode in modes.values())
+    counts = {mode: sum(m == mode for m in modes.values()) for mode in ("plain", "roots", "dd")}
     return ModuleSource(
         name=label,
         text=text,
         coefficients=tuple(names),
         decompositions=decompositions,
-        dd_factors=dd_count,
-        plain_factors=len(factors) - dd_count,
+        plain_factors=counts["plain"],
+        root_factors=counts["roots"],
+        dd_factors=counts["dd"],
+        worst_bound=_worst_bound(decompositions, factor_index, plans),
+    )
+
+
+#: A-priori error budget of one coefficient: 80% of the 1e-13 requirement (the margin covers
+#: the second-order terms neglected by the first-order error analysis).
+COEFFICIENT_BUDGET = 8.0e-14
+
+
+def _coefficient_bound(
+    dec: Decomposition, factor_index: Mapping[Factor, int], plans: Mapping[int, FactorPlan]
+) -> float:
+    u = 2.0**-53
+    total = u * (1 + abs(dec.eps_power))
+    for factor, power in dec.factors:
+        plan = plans[factor_index[factor]]
+        bound = 1e-30 if plan.mode == "dd" else plan.bound
+        total += abs(power) * (bound + u)
+    return total
+
+
+def _meet_budget(
+    decompositions: Mapping[str, Decomposition],
+    factor_index: Mapping[Factor, int],
+    plans: dict[int, FactorPlan],
+) -> None:
+    """Switch the worst factors of over-budget coefficients to double-double (in place)."""
+    for name in sorted(decompositions):
+        dec = decompositions[name]
+        while _coefficient_bound(dec, factor_index, plans) > COEFFICIENT_BUDGET:
+            candidates = [
+                (abs(power) * plans[factor_index[f]].bound, factor_index[f])
+                for f, power in dec.factors
+                if plans[factor_index[f]].mode != "dd"
+            ]
+            if not candidates:
+                break
+            _, worst = max(candidates)
+            plans[worst] = FactorPlan("dd", plans[worst].bound)
+
+
+def _worst_bound(
+    decompositions: Mapping[str, Decomposition],
+    factor_index: Mapping[Factor, int],
+    plans: Mapping[int, FactorPlan],
+) -> float:
+    """Largest a-priori relative error bound over the coefficients (dd factors: 1e-30).
+
+    Sum over factors of |multiplicity| * bound, plus one rounding per multiplication or
+    division and the rounding of the constant.
+    """
+    return max(
+        (_coefficient_bound(dec, factor_index, plans) for dec in decompositions.values()),
+        default=0.0,
     )
 
 
@@ -465,6 +626,4 @@ def render_registry(entries: Sequence[Mapping[str, object]]) -> str:
 
 def render_init() -> str:
     """``__init__.py`` of a generated folder: the registry API (static text)."""
-    from chapman.codegen import _init_template
-
-    return _init_template.TEXT
+    return INIT_TEXT

@@ -136,7 +136,9 @@ class GeneratedModule:
     seconds_expressions: float
     seconds_render: float
     plain_factors: int
+    root_factors: int
     double_double_factors: int
+    error_bound: float
     values: dict[str, float]
 
     def as_dict(self) -> dict[str, Any]:
@@ -148,7 +150,12 @@ class GeneratedModule:
             "written": self.written,
             "seconds_expressions": round(self.seconds_expressions, 6),
             "seconds_render": round(self.seconds_render, 6),
-            "factors": {"plain": self.plain_factors, "double_double": self.double_double_factors},
+            "factors": {
+                "plain": self.plain_factors,
+                "roots": self.root_factors,
+                "double_double": self.double_double_factors,
+            },
+            "error_bound": self.error_bound,
             "values": self.values,
         }
 
@@ -340,6 +347,8 @@ def generate(
     is rewritten to describe what is on disk, and the exception propagates.
     """
     start = time.perf_counter()
+    if not 0.0 < probe_alpha <= 1.0:
+        raise ValueError(f"alpha must be in (0, 1], got {probe_alpha!r}")
     chosen = _check_specs(default_specs() if specs is None else specs)
     default_names = set(default_spec_labels())
     out = Path(out_dir) if out_dir is not None else package_out_dir()
@@ -380,7 +389,9 @@ def generate(
                     seconds_expressions=t1 - t0,
                     seconds_render=t2 - t1,
                     plain_factors=source.plain_factors,
+                    root_factors=source.root_factors,
                     double_double_factors=source.dd_factors,
+                    error_bound=source.worst_bound,
                     values=values,
                 )
             )

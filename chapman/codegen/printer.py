@@ -18,10 +18,12 @@ from sympy.printing.pycode import PythonCodePrinter
 __all__ = [
     "SourcePrinter",
     "cse_assignments",
+    "cse_program",
     "float_literal",
     "horner_lines",
     "horner_source",
     "numbered_symbols",
+    "program_slice",
 ]
 
 
@@ -33,7 +35,10 @@ def float_literal(value: Fraction | int | sympy.Rational | float) -> str:
     """
     if isinstance(value, sympy.Rational):
         value = Fraction(int(value.p), int(value.q))
-    number = float(value)
+    try:
+        number = float(value)
+    except OverflowError:
+        raise ValueError(f"coefficient {value!r} does not fit in a double") from None
     if number != number or number in (float("inf"), float("-inf")):
         raise ValueError(f"coefficient {value!r} does not fit in a double")
     text = repr(number)
@@ -119,22 +124,54 @@ class SourcePrinter(PythonCodePrinter):
         raise ValueError(f"only integer powers are supported by the printer, got {expr}")
 
 
+def cse_program(
+    exprs: Sequence[sympy.Expr], prefix: str = "x"
+) -> tuple[list[tuple[sympy.Symbol, sympy.Expr]], list[sympy.Expr]]:
+    """``sympy.cse`` with deterministic temporaries ``x0, x1, ...`` (unprinted).
+
+    ``order="canonical"`` sorts by SymPy's canonical key and the temporaries come from a
+    fresh generator, so the result depends only on the expressions (not on hash seeds or
+    on call history).
+    """
+    replacements, reduced = sympy.cse(
+        list(exprs), symbols=numbered_symbols(prefix), order="canonical", optimizations=None
+    )
+    return list(replacements), list(reduced)
+
+
 def cse_assignments(
     exprs: Sequence[sympy.Expr], prefix: str = "x"
 ) -> tuple[list[tuple[str, str]], list[str]]:
     """Common-subexpression elimination, printed.
 
     Returns the assignments ``[(name, source), ...]`` in dependency order and the source of
-    each reduced expression.  ``sympy.cse`` with ``order="canonical"`` sorts by SymPy's
-    canonical key, and the temporaries come from a fresh ``x0, x1, ...`` generator, so the
-    result depends only on the expressions (not on hash seeds or call history).
+    each reduced expression (see ``cse_program``).
     """
-    replacements, reduced = sympy.cse(
-        list(exprs), symbols=numbered_symbols(prefix), order="canonical", optimizations=None
-    )
+    replacements, reduced = cse_program(exprs, prefix)
     printer = SourcePrinter()
     assignments = [(str(symbol), printer.doprint(value)) for symbol, value in replacements]
     return assignments, [printer.doprint(expr) for expr in reduced]
+
+
+def program_slice(
+    replacements: Sequence[tuple[sympy.Symbol, sympy.Expr]], outputs: Sequence[sympy.Expr]
+) -> tuple[list[tuple[sympy.Symbol, sympy.Expr]], set[sympy.Symbol]]:
+    """The assignments ``outputs`` depend on (in program order) and the inputs they read.
+
+    Evaluating one output through its slice performs exactly the operations the full
+    program performs for it, so the results agree bit for bit.
+    """
+    needed: set[sympy.Symbol] = set()
+    for expr in outputs:
+        needed |= expr.free_symbols
+    kept = []
+    for symbol, value in reversed(replacements):
+        if symbol in needed:
+            kept.append((symbol, value))
+            needed |= value.free_symbols
+    kept.reverse()
+    defined = {symbol for symbol, _ in kept}
+    return kept, needed - defined
 
 
 def horner_source(coefficients: Sequence[Fraction], var: str) -> str:

@@ -11,11 +11,13 @@ differences (the cooling rate vanishes like 1 - alpha^2, for instance).  We ther
    f = C * eps**k * prod_j F_j(eps)**m_j  with irreducible F_j, F_j(0) = 1, m_j in Z;
    the zero (or pole) at alpha = 1 becomes the exact power eps**k, and factors shared by
    several coefficients are evaluated once (CSE across coefficients);
-3. bound the Horner rounding error of each factor on alpha in [ALPHA_MIN, 1].  Factors
-   that are well conditioned there are evaluated by plain Horner in double precision;
-   factors with a real root in the range, or a large condition number, are evaluated in
-   double-double arithmetic (error ~ cond * 2^-104), with double-double coefficients and
-   a double-double eps, so the result is still accurate to a few ulps.
+3. choose, per factor, the cheapest evaluation whose a-priori relative error bound on
+   alpha in [ALPHA_MIN, 1] meets its budget (``plan_factor``): plain Horner in double
+   precision if well conditioned; else the product over its roots (real roots as
+   1 - s*eps, complex pairs as (1 - p*eps)^2 + (q*eps)^2, a sum of squares that cannot
+   cancel; real roots in or near the range in double-double), which is accurate whenever
+   the roots are away from the range even if the expanded polynomial has a condition
+   number of 1e5; else double-double Horner (about 104-bit arithmetic).
 
 The relative error of the final value is then at most (sum_j |m_j| * err_j) + (number of
 multiplications) * u, which the generator also checks numerically on every coefficient
@@ -27,6 +29,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from fractions import Fraction
 
+import mpmath
 import numpy as np
 import sympy
 
@@ -36,7 +39,8 @@ __all__ = [
     "Factor",
     "alpha_symbol",
     "decompose",
-    "factor_mode",
+    "FactorPlan",
+    "plan_factor",
 ]
 
 #: Lower end of the alpha range on which the accuracy of the generated code is guaranteed.
@@ -47,6 +51,9 @@ UNIT_ROUNDOFF = 2.0**-53
 #: coefficient multiplies at most about ten factors (with multiplicity), so 5e-15 keeps the
 #: worst-case total under the 1e-13 accuracy requirement; the typical error is far smaller.
 PLAIN_HORNER_BUDGET = 5.0e-15
+#: Largest allowed bound for the product-over-roots evaluation of one factor (its bound is a
+#: sum over all roots, hence larger than Horner's for the same actual error).
+ROOTS_BUDGET = 3.0e-14
 #: Grid used to estimate the condition number of a factor without a root in range.  A factor
 #: without a real root in [0, 1 - ALPHA_MIN] is bounded away from zero there, so a fine grid
 #: catches its largest condition number up to a small factor (covered by the 10x margin).
@@ -175,37 +182,200 @@ def _fraction(value: object) -> Fraction:
     return Fraction(int(rational.p), int(rational.q))
 
 
-def factor_mode(factor: Factor) -> tuple[str, float]:
-    """Choose 'plain' (double Horner) or 'dd' (double-double Horner) for a factor.
+@dataclass(frozen=True)
+class FactorPlan:
+    """How the generated code evaluates one factor, and its relative error bound.
 
-    Returns the mode and the estimated worst relative error bound of plain Horner on the
-    range (inf if the factor has a root there).  Bound: Horner in floating point with
-    rounded coefficients has error <= (2n + 1) u sum|c_i| eps^i, and the rounding of
-    eps = fl(1 - alpha) (relative u/2, only for alpha < 1/2) adds u/2 |eps F'(eps)|.
+    mode 'plain': double Horner; 'roots': product over the roots r of F (F(0) = 1),
+    prod(1 - s e) over real roots (s = 1/r) times prod((1 - p e)^2 + (q e)^2) over complex
+    pairs (p + iq = 1/r): no cancellation when the roots are away from the alpha range,
+    and a short dependency chain; 'dd': double-double Horner (roots in or near the range).
+    """
+
+    mode: str
+    bound: float
+    linear: tuple[float, ...] = ()
+    quad_p: tuple[float, ...] = ()
+    quad_q: tuple[float, ...] = ()
+    #: real inverse roots near or in the range, as double-double (hi, lo): 1 - s e is then
+    #: computed in double-double, so the zero of F inside the range costs no digits.
+    linear_dd: tuple[tuple[float, float], ...] = ()
+
+
+def _grid() -> np.ndarray:
+    return _GRID.copy()
+
+
+def _input_rounding(grid: np.ndarray) -> np.ndarray:
+    # e = fl(1 - alpha) is exact for alpha >= 1/2 (Sterbenz); otherwise relative u/2.
+    return np.where(grid > 0.5, 0.5 * UNIT_ROUNDOFF, 0.0)
+
+
+def horner_bound(factor: Factor) -> float:
+    """Worst relative error bound of double Horner on the range (inf if a root is in it).
+
+    Horner with rounded coefficients has error <= (2n + 1) u sum|c_i| e^i, and the rounding
+    of e (relative u/2, only for alpha < 1/2) adds u/2 |e F'(e)|.
+    """
+    grid = _grid()
+    # Plain doubles estimate the condition number well near the decision threshold (there
+    # cond < 50, so F itself is accurate to ~1e-14), and unlike long double they give the
+    # same decision, hence the same generated bytes, on every platform.
+    value = np.zeros_like(grid)
+    absolute = np.zeros_like(grid)
+    derivative = np.zeros_like(grid)
+    for c in reversed([float(c) for c in factor.coefficients]):
+        derivative = derivative * grid + value
+        value = value * grid + c
+        absolute = absolute * grid + abs(c)
+    bound = (
+        (2 * factor.degree + 1) * UNIT_ROUNDOFF * absolute
+        + _input_rounding(grid) * grid * np.abs(derivative)
+    ) / np.abs(value)
+    return float(np.max(bound))
+
+
+def _roots(factor: Factor) -> list[mpmath.mpc] | None:
+    """Roots of F to > 35 digits, or None.
+
+    Fast path: numpy eigenvalues polished by Newton in mpmath.  Clustered roots defeat it
+    (double-precision guesses merge), so the fallback is mpmath's Durand-Kerner at 60
+    digits, polished the same way.  A root set is accepted only if it is complete.
+    """
+    guesses = [complex(g) for g in np.roots([float(c) for c in reversed(factor.coefficients)])]
+    roots = _polish(factor, guesses)
+    if roots is None:
+        with mpmath.workdps(60):
+            coeffs_desc = [mpmath.mpf(c.numerator) / c.denominator for c in factor.coefficients]
+            coeffs_desc.reverse()
+            try:
+                found = mpmath.polyroots(coeffs_desc, maxsteps=400, extraprec=400)
+            except mpmath.libmp.NoConvergence:
+                return None
+        roots = _polish(factor, list(found))
+    return roots
+
+
+def _polish(factor: Factor, guesses: list) -> list[mpmath.mpc] | None:
+    """Newton-polish ``guesses`` at 60 digits; None unless they are all the roots of F.
+
+    Complete means: the monic product of (x - r) reproduces the coefficients of F to 1e-30
+    relative (so no root was lost to a merge of two guesses).
+    """
+    with mpmath.workdps(60):
+        coeffs_desc = [mpmath.mpf(c.numerator) / c.denominator for c in factor.coefficients]
+        coeffs_desc.reverse()
+        degree = len(coeffs_desc) - 1
+        slope_desc = [c * (degree - i) for i, c in enumerate(coeffs_desc[:-1])]
+        roots = []
+        for guess in guesses:
+            z = mpmath.mpc(guess)
+            step = mpmath.mpf(1)
+            for _ in range(80):
+                slope = mpmath.polyval(slope_desc, z)
+                if slope == 0:
+                    return None
+                step = mpmath.polyval(coeffs_desc, z) / slope
+                z -= step
+                if abs(step) <= abs(z) * mpmath.mpf(10) ** -50:
+                    break
+            # Converged well beyond double precision (the roots are rounded to doubles).
+            if abs(step) > abs(z) * mpmath.mpf(10) ** -35:
+                return None
+            roots.append(z)
+        # completeness: lead * prod(x - r) == F, coefficient by coefficient
+        product = [mpmath.mpc(1)]
+        for r in roots:
+            product = [a - r * b for a, b in zip(product + [0], [0] + product, strict=True)]
+        lead = coeffs_desc[0]
+        scale = max(abs(c) for c in coeffs_desc)
+        for got, want in zip(product, coeffs_desc, strict=True):
+            if abs(lead * got - want) > scale * mpmath.mpf(10) ** -30:
+                return None
+        return roots
+
+
+def root_plan(factor: Factor) -> FactorPlan | None:
+    """The 'roots' evaluation of a factor and its error bound (None if roots not found)."""
+    roots = _roots(factor)
+    if roots is None:
+        return None
+    linear: list[float] = []
+    pairs: list[tuple[float, float]] = []
+    near: list[tuple[float, float]] = []
+    with mpmath.workdps(60):
+        # Polished roots of a real polynomial: conjugates agree to ~1e-40, real roots have
+        # an imaginary part ~1e-40 at most; 1e-25 separates the two cases safely.
+        tolerance = mpmath.mpf(10) ** -25
+        positive = [r for r in roots if r.imag > tolerance * abs(r)]
+        negative = [r for r in roots if r.imag < -tolerance * abs(r)]
+        real = [r.real for r in roots if abs(r.imag) <= tolerance * abs(r)]
+        if len(positive) != len(negative) or len(real) + 2 * len(positive) != factor.degree:
+            return None
+        for r in real:
+            inverse = 1 / r
+            s = float(inverse)  # correctly rounded from 60 digits
+            # |s e| / |1 - s e| > 2 somewhere on the range: the root is in or near it.
+            if 0 < s and s * (1 - ALPHA_MIN) > 2.0 / 3.0:
+                near.append((s, float(inverse - s)))
+            else:
+                linear.append(s)
+        for r in positive:
+            w = 1 / r
+            pairs.append((float(w.real), float(abs(w.imag))))
+    linear.sort()
+    pairs.sort()
+    near.sort()
+    grid = _grid()
+    u = UNIT_ROUNDOFF
+    ue = _input_rounding(grid)
+    bound = np.zeros_like(grid)
+    for s in linear:
+        se = np.abs(s * grid)
+        term = np.abs(1 - s * grid)
+        bound += (se * (ue + 2 * u) + term * u) / term
+    for p, q in pairs:
+        pe = np.abs(p * grid)
+        t = 1 - p * grid
+        v2 = (q * grid) ** 2
+        total = t * t + v2
+        err_t = pe * (ue + 2 * u) + np.abs(t) * u
+        bound += (2 * np.abs(t) * err_t + u * t * t + v2 * (2 * (ue + 2 * u) + u)) / total + u
+    for s, _ in near:
+        se = np.abs(s * grid)
+        term = np.abs(1 - s * grid)
+        # double-double 1 - s e: absolute error ~ 4 u^2 |s e|, then one rounding to double
+        bound += u + 4 * u * u * se / np.maximum(term, 1e-300)
+    bound += (len(linear) + len(pairs) + len(near)) * u  # the multiplications of the product
+    return FactorPlan(
+        "roots",
+        float(np.max(bound)),
+        tuple(linear),
+        tuple(p for p, _ in pairs),
+        tuple(q for _, q in pairs),
+        tuple(near),
+    )
+
+
+def plan_factor(factor: Factor) -> FactorPlan:
+    """Cheapest evaluation of ``factor`` whose error bound meets the budget.
+
+    Order of preference: plain Horner (low degree, well conditioned), product over roots
+    (high degree, roots away from the range), double-double Horner (roots in the range,
+    e.g. the factor 1 - 2 alpha^2 of a2, or no acceptable bound otherwise).
     """
     if factor.degree == 0:
-        return "plain", 0.0
+        return FactorPlan("plain", 0.0)
     poly = sympy.Poly(
         [sympy.Rational(c.numerator, c.denominator) for c in reversed(factor.coefficients)],
         EPS,
     )
     # Exact real-root isolation (continued fractions, fast even at degree ~50).
-    if poly.intervals(inf=0, sup=sympy.Rational(1) - sympy.Rational(ALPHA_MIN)):
-        return "dd", float("inf")
-    # long double (64-bit mantissa on x86) is accurate enough to estimate a condition number
-    # near the 1e1..1e2 decision threshold; exactness is not needed for a threshold test.
-    grid = _GRID.astype(np.longdouble)
-    coeffs = [np.longdouble(float(c)) for c in factor.coefficients]
-    value = np.zeros_like(grid)
-    absolute = np.zeros_like(grid)
-    derivative = np.zeros_like(grid)
-    for c in reversed(coeffs):
-        derivative = derivative * grid + value
-        value = value * grid + c
-        absolute = absolute * grid + abs(c)
-    rounding_input = np.where(grid > 0.5, 0.5 * grid * np.abs(derivative), 0.0)
-    bound = (
-        ((2 * factor.degree + 1) * absolute + rounding_input) / np.abs(value) * UNIT_ROUNDOFF
-    )
-    worst = float(np.max(bound))
-    return ("plain" if worst <= PLAIN_HORNER_BUDGET else "dd"), worst
+    root_in_range = bool(poly.intervals(inf=0, sup=sympy.Rational(1) - sympy.Rational(ALPHA_MIN)))
+    plain = float("inf") if root_in_range else horner_bound(factor)
+    if plain <= PLAIN_HORNER_BUDGET:
+        return FactorPlan("plain", plain)
+    roots = root_plan(factor)
+    if roots is not None and roots.bound <= ROOTS_BUDGET:
+        return roots
+    return FactorPlan("dd", plain)

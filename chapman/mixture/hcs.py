@@ -145,5 +145,7 @@ def hcs_state(mix: BinaryMixture, n, temperature) -> tuple[mpmath.mpf, mpmath.mp
     else:
         log_gamma = mpmath.findroot(mismatch, _bracket(mismatch), solver="illinois")
     t1, t2 = temps(log_gamma)
+    if log_gamma == 0:  # elastic: no cooling (round-off in T_i must not fake one)
+        return t1, t2, mpmath.mpf(0)
     zeta = partial_cooling_rates(mix, (t1, t2), n)[0]
     return t1, t2, zeta

@@ -20,63 +20,67 @@ n_i n_j sigma_ij^(d-1) S_d E[g Theta(g) (psi(v1') - psi(v1))], S_d = 2 pi^(d/2)/
 from __future__ import annotations
 
 from functools import lru_cache
-from math import comb
+from math import factorial
 
 import mpmath
+from flint import fmpq, fmpq_poly
 
 from chapman.gaussian import double_factorial_odd, perpendicular_moment
+from chapman.linalg import exact_rational
+
+
+def _exact(value) -> fmpq:
+    if isinstance(value, fmpq):
+        return value
+    return exact_rational(mpmath.mpf(value))
 
 
 class PairMoments:
-    """Half-space Gaussian moments for one ordered pair of species at given parameters."""
+    """Half-space Gaussian moments for one ordered pair of species at given parameters.
+
+    The parameters are taken as exact rationals (a binary float or mpf is one); every moment
+    is sqrt(S / (2 pi)) times a rational, so the sums run in exact rational arithmetic and
+    the irrational factor is applied once.
+    """
 
     def __init__(self, s1, s2, lam, d: int) -> None:
-        self.s1, self.s2 = mpmath.mpf(s1), mpmath.mpf(s2)
-        self.lam = mpmath.mpf(lam)
+        self.s1, self.s2, self.lam = _exact(s1), _exact(s2), _exact(lam)
         self.d = d
-        total = self.s1 + self.s2
-        self.total = total
-        self.var_center = self.s1 * self.s2 / total
+        self.total = self.s1 + self.s2
+        self.var_center = self.s1 * self.s2 / self.total
         # a = G + k_a g, b = G + k_b g, a' = G + k_ap g
-        self.k = (self.s1 / total, -self.s2 / total, self.s1 / total - self.lam)
+        self.k = (self.s1 / self.total, -self.s2 / self.total, self.s1 / self.total - self.lam)
         self.parallel = lru_cache(maxsize=None)(self._parallel)
+        self.perpendicular = lru_cache(maxsize=None)(self._perpendicular)
+        self._factor = None
 
-    def _parallel(self, p: int, q: int, r: int):
-        """E[a^p b^q a'^r g Theta(g)]."""
+    def _parallel(self, p: int, q: int, r: int) -> fmpq:
+        """E[a^p b^q a'^r g Theta(g)] / sqrt(S / (2 pi))."""
         total = p + q + r
         if total % 2:
-            return mpmath.mpf(0)
-        coeffs = [mpmath.mpf(0)] * (total + 1)  # index: power of G
+            return fmpq(0)
         ka, kb, kap = self.k
-        poly = [mpmath.mpf(1)]
-        for power, k in ((p, ka), (q, kb), (r, kap)):
-            factor = [comb(power, s) * k ** (power - s) for s in range(power + 1)]
-            poly = _multiply(poly, factor)
-        coeffs[: len(poly)] = poly
-        out = mpmath.mpf(0)
-        for m, c in enumerate(coeffs):
+        poly = fmpq_poly([ka, 1]) ** p * fmpq_poly([kb, 1]) ** q * fmpq_poly([kap, 1]) ** r
+        out = fmpq(0)
+        for m, c in enumerate(poly.coeffs()):  # coefficient of G^m g^(total-m)
             n = total - m
             if m % 2 or n % 2 or c == 0:
                 continue
             center = double_factorial_odd(m // 2) * self.var_center ** (m // 2)
-            half = (
-                self.total ** (mpmath.mpf(n + 1) / 2)
-                * 2 ** (n // 2)
-                * mpmath.factorial(n // 2)
-                / mpmath.sqrt(2 * mpmath.pi)
-            )
+            half = self.total ** (n // 2) * 2 ** (n // 2) * factorial(n // 2)
             out += c * center * half
         return out
 
-    def perpendicular(self, i: int, j: int, k: int):
+    def _perpendicular(self, i: int, j: int, k: int) -> fmpq:
         base = perpendicular_moment(i, j, k, self.d)
-        if not base:
-            return mpmath.mpf(0)
-        scale = (2 * self.s1) ** i * (2 * self.s2) ** j * (2 * mpmath.sqrt(self.s1 * self.s2)) ** k
-        return mpmath.mpf(base.numerator) / base.denominator * scale
+        if not base or k % 2:
+            return fmpq(0)
+        scale = (2 * self.s1) ** i * (2 * self.s2) ** j * (4 * self.s1 * self.s2) ** (k // 2)
+        return fmpq(base.numerator, base.denominator) * scale
 
-    def expectation(self, integrand) -> mpmath.mpf:
-        out = mpmath.mpf(0)
+    def expectation_exact(self, integrand) -> fmpq:
+        """E[integrand g Theta(g)] / sqrt(S / (2 pi))."""
+        out = fmpq(0)
         for raw, coeff in zip(integrand.monoms(), integrand.coeffs(), strict=True):
             ea, eb, eap, eu, ev, ew, ex, ea2 = (int(e) for e in raw)
             if ex or ea2:
@@ -85,16 +89,17 @@ class PairMoments:
                 continue
             perp = self.perpendicular(eu, ev, ew)
             if perp:
-                out += mpmath.mpf(int(coeff.p)) / int(coeff.q) * perp * self.parallel(ea, eb, eap)
+                out += coeff * perp * self.parallel(ea, eb, eap)
         return out
 
+    def expectation(self, integrand) -> mpmath.mpf:
+        """E[integrand g Theta(g)] at the working precision."""
+        exact = self.expectation_exact(integrand)
+        return mpmath.mpf(int(exact.p)) / int(exact.q) * self.factor()
 
-def _multiply(left: list, right: list) -> list:
-    out = [mpmath.mpf(0)] * (len(left) + len(right) - 1)
-    for i, x in enumerate(left):
-        for j, y in enumerate(right):
-            out[i + j] += x * y
-    return out
+    def factor(self) -> mpmath.mpf:
+        total = mpmath.mpf(int(self.total.p)) / int(self.total.q)
+        return mpmath.sqrt(total / (2 * mpmath.pi))
 
 
 def sphere_area(d: int) -> mpmath.mpf:

@@ -1,0 +1,353 @@
+"""Navier-Stokes coefficients for mono_d2_o1_hcs (generated code: do not edit).
+
+Generator: chapman 0.1.0 (chapman.codegen, format 1)
+SymPy: 1.14.0
+Spec (as_dict):
+    {
+        "kind": "mono",
+        "d": 2,
+        "order": 1,
+        "weight": "hcs",
+        "hcs_cumulants": 1,
+        "hcs_truncation": "linear",
+    }
+Key: 9f73fa8d71808f19
+Regenerate (DIR is the folder holding this file):
+    chapman generate --family mono --dim 2 --order 1 --weight hcs --out DIR
+Default set: `chapman generate` (no arguments) rewrites this module in the
+package folder coeffs_generated/.
+
+Each coefficient is f(alpha) = C * e**k * prod_j f_j(e)**m_j with e = 1 - alpha and
+irreducible polynomials f_j (see chapman/codegen/rational.py): the zero or pole at
+alpha = 1 is the exact power e**k.  Each f_j is evaluated by Horner's rule when that
+is well conditioned, else as a product over its roots (no cancellation when the
+roots are away from the alpha range), else by double-double Horner (_horner_dd).
+Every public function accepts a float or a numpy array of alpha in (0, 1].
+"""
+
+import numba
+import numpy as np
+
+SPEC = {
+    "kind": "mono",
+    "d": 2,
+    "order": 1,
+    "weight": "hcs",
+    "hcs_cumulants": 1,
+    "hcs_truncation": "linear",
+}
+KEY = "9f73fa8d71808f19"
+COEFFICIENTS = (
+    "cooling_rate",
+    "hcs_a2",
+    "heat_flux_density_coefficient",
+    "self_diffusion",
+    "shear_viscosity",
+    "thermal_conductivity",
+)
+
+# Factor data: _Fj_HI/_Fj_LO double-double Horner coefficients (highest degree
+# first); _Fj_P/_Fj_Q complex and _Fj_S real inverse roots of the product form.
+_F1_S = (
+    0.585786437626905,
+)
+_F1_SH = (
+    3.414213562373095,
+)
+_F1_SL = (
+    1.2537167179050217e-16,
+)
+
+
+@numba.njit(cache=True)
+def _two_sum(a, b):
+    """s + t == a + b exactly (Knuth's TwoSum)."""
+    s = a + b
+    z = s - a
+    t = (a - (s - z)) + (b - z)
+    return s, t
+
+
+@numba.njit(cache=True)
+def _two_prod(a, b):
+    """p + t == a * b exactly (Dekker's product; no FMA needed)."""
+    p = a * b
+    # 2**27 + 1 splits a 53-bit mantissa into two 26-bit halves.
+    c = 134217729.0 * a
+    a_hi = c - (c - a)
+    a_lo = a - a_hi
+    c = 134217729.0 * b
+    b_hi = c - (c - b)
+    b_lo = b - b_hi
+    t = ((a_hi * b_hi - p) + a_hi * b_lo + a_lo * b_hi) + a_lo * b_lo
+    return p, t
+
+
+@numba.njit(cache=True)
+def _horner_dd(hi, lo, e_hi, e_lo):
+    """Polynomial with coefficients hi + lo (highest degree first) at e_hi + e_lo.
+
+    Double-double Horner: each step r <- r * e + c keeps about 104 bits, so the result is
+    accurate to a few ulps even where double-precision Horner would cancel.
+    """
+    r_hi = hi[0]
+    r_lo = lo[0]
+    for i in range(1, len(hi)):
+        p, p_err = _two_prod(r_hi, e_hi)
+        p_err += r_hi * e_lo + r_lo * e_hi
+        s, s_err = _two_sum(p, hi[i])
+        s_err += p_err + lo[i]
+        r_hi = s + s_err
+        r_lo = s_err - (r_hi - s)
+    return r_hi + r_lo
+
+
+@numba.njit(cache=True)
+def _linear_product(s, e):
+    """prod(1 - s_j e) over the real roots 1/s_j of a factor."""
+    r = 1.0
+    for j in range(len(s)):
+        r *= 1.0 - s[j] * e
+    return r
+
+
+@numba.njit(cache=True)
+def _linear_product_dd(s_hi, s_lo, e_hi, e_lo):
+    """prod(1 - s_j e) for real roots 1/s_j in or near the alpha range.
+
+    1 - s_j e is formed in double-double (s_j and e both carry a low part), so the factor
+    keeps its relative accuracy next to its zero.
+    """
+    r = 1.0
+    for j in range(len(s_hi)):
+        p, p_err = _two_prod(s_hi[j], e_hi)
+        p_err += s_hi[j] * e_lo + s_lo[j] * e_hi
+        t, t_err = _two_sum(1.0, -p)
+        r *= t + (t_err - p_err)
+    return r
+
+
+@numba.njit(cache=True)
+def _quadratic_product(p, q, e):
+    """prod((1 - p_j e)^2 + (q_j e)^2) over complex root pairs 1/(p_j +- i q_j).
+
+    A sum of two squares: no cancellation, whatever the sign of the coefficients.
+    """
+    r = 1.0
+    for j in range(len(p)):
+        t = 1.0 - p[j] * e
+        v = q[j] * e
+        r *= t * t + v * v
+    return r
+
+
+@numba.njit(cache=True)
+def _cooling_rate(alpha):
+    """Scalar kernel of cooling_rate."""
+    e = 1.0 - alpha
+    f0 = 1.0 + e*(-0.5)
+    f3 = 1.0 + e*(1.625 + e*(-1.5 + e*0.75))
+    f4 = 1.0 + e*(1.71875 + e*(-1.875 + e*0.9375))
+    x0 = e/f4
+    return f0*f3*x0
+
+
+@numba.njit(cache=True)
+def _hcs_a2(alpha):
+    """Scalar kernel of hcs_a2."""
+    e = 1.0 - alpha
+    # exact rounding error of e (TwoSum with |1| >= |alpha|)
+    e_lo = (1.0 - e) - alpha
+    f1 = _linear_product(_F1_S, e)
+    f1 *= _linear_product_dd(_F1_SH, _F1_SL, e, e_lo)
+    f4 = 1.0 + e*(1.71875 + e*(-1.875 + e*0.9375))
+    x0 = e/f4
+    return -0.5*f1*x0
+
+
+@numba.njit(cache=True)
+def _heat_flux_density_coefficient(alpha):
+    """Scalar kernel of heat_flux_density_coefficient."""
+    e = 1.0 - alpha
+    f0 = 1.0 + e*(-0.5)
+    f6 = 1.0 + e*(0.75 + e*(-1.1875 + e*(7.0 + e*(-3.75))))
+    f7 = 1.0 + e*(1.75 + e*(0.4375 + e*(5.5 + e*(-3.0))))
+    f8 = 1.4375
+    f8 = -5.416666666666667 + e*f8
+    f8 = 5.541666666666667 + e*f8
+    f8 = -1.6666666666666667 + e*f8
+    f8 = 3.1197916666666665 + e*f8
+    f8 = 4.208333333333333 + e*f8
+    f8 = 1.0 + e*f8
+    x1 = (1.0/f0)
+    x2 = x1/f6
+    return 1.5*e*f8*x2/f7
+
+
+@numba.njit(cache=True)
+def _self_diffusion(alpha):
+    """Scalar kernel of self_diffusion."""
+    e = 1.0 - alpha
+    f0 = 1.0 + e*(-0.5)
+    f3 = 1.0 + e*(1.625 + e*(-1.5 + e*0.75))
+    f4 = 1.0 + e*(1.71875 + e*(-1.875 + e*0.9375))
+    return f4/(f0*f0*f3)
+
+
+@numba.njit(cache=True)
+def _shear_viscosity(alpha):
+    """Scalar kernel of shear_viscosity."""
+    e = 1.0 - alpha
+    f0 = 1.0 + e*(-0.5)
+    f4 = 1.0 + e*(1.71875 + e*(-1.875 + e*0.9375))
+    f5 = 1.0 + e*(1.75 + e*(-0.6875 + e*0.5))
+    x1 = (1.0/f0)
+    return f4*x1/f5
+
+
+@numba.njit(cache=True)
+def _thermal_conductivity(alpha):
+    """Scalar kernel of thermal_conductivity."""
+    e = 1.0 - alpha
+    f0 = 1.0 + e*(-0.5)
+    f2 = 1.0 + e*(0.71875 + e*(2.125 + e*(-1.0625)))
+    f6 = 1.0 + e*(0.75 + e*(-1.1875 + e*(7.0 + e*(-3.75))))
+    x1 = (1.0/f0)
+    x2 = x1/f6
+    return f2*x2
+
+
+@numba.njit(cache=True)
+def _all(alpha):
+    """Scalar kernel of all_coefficients: every factor and sub-product computed once."""
+    e = 1.0 - alpha
+    # exact rounding error of e (TwoSum with |1| >= |alpha|)
+    e_lo = (1.0 - e) - alpha
+    f0 = 1.0 + e*(-0.5)
+    f1 = _linear_product(_F1_S, e)
+    f1 *= _linear_product_dd(_F1_SH, _F1_SL, e, e_lo)
+    f2 = 1.0 + e*(0.71875 + e*(2.125 + e*(-1.0625)))
+    f3 = 1.0 + e*(1.625 + e*(-1.5 + e*0.75))
+    f4 = 1.0 + e*(1.71875 + e*(-1.875 + e*0.9375))
+    f5 = 1.0 + e*(1.75 + e*(-0.6875 + e*0.5))
+    f6 = 1.0 + e*(0.75 + e*(-1.1875 + e*(7.0 + e*(-3.75))))
+    f7 = 1.0 + e*(1.75 + e*(0.4375 + e*(5.5 + e*(-3.0))))
+    f8 = 1.4375
+    f8 = -5.416666666666667 + e*f8
+    f8 = 5.541666666666667 + e*f8
+    f8 = -1.6666666666666667 + e*f8
+    f8 = 3.1197916666666665 + e*f8
+    f8 = 4.208333333333333 + e*f8
+    f8 = 1.0 + e*f8
+    x0 = e/f4
+    x1 = (1.0/f0)
+    x2 = x1/f6
+    return (
+        f0*f3*x0,
+        -0.5*f1*x0,
+        1.5*e*f8*x2/f7,
+        f4/(f0*f0*f3),
+        f4*x1/f5,
+        f2*x2,
+    )
+
+
+@numba.njit(cache=True)
+def cooling_rate(alpha):
+    """Reduced cooling rate zeta* of the homogeneous cooling state.
+
+    alpha: float or numpy array (any shape) of restitution coefficients in (0, 1].
+    """
+    if isinstance(alpha, (float, int)):
+        return _cooling_rate(float(alpha))
+    out = np.empty(alpha.shape)
+    for index, value in np.ndenumerate(alpha):
+        out[index] = _cooling_rate(float(value))
+    return out
+
+
+@numba.njit(cache=True)
+def hcs_a2(alpha):
+    """Sonine coefficient a2 (kurtosis) of the homogeneous cooling state.
+
+    alpha: float or numpy array (any shape) of restitution coefficients in (0, 1].
+    """
+    if isinstance(alpha, (float, int)):
+        return _hcs_a2(float(alpha))
+    out = np.empty(alpha.shape)
+    for index, value in np.ndenumerate(alpha):
+        out[index] = _hcs_a2(float(value))
+    return out
+
+
+@numba.njit(cache=True)
+def heat_flux_density_coefficient(alpha):
+    """Reduced heat-flux (density gradient) coefficient mu*.
+
+    alpha: float or numpy array (any shape) of restitution coefficients in (0, 1].
+    """
+    if isinstance(alpha, (float, int)):
+        return _heat_flux_density_coefficient(float(alpha))
+    out = np.empty(alpha.shape)
+    for index, value in np.ndenumerate(alpha):
+        out[index] = _heat_flux_density_coefficient(float(value))
+    return out
+
+
+@numba.njit(cache=True)
+def self_diffusion(alpha):
+    """Reduced self-diffusion coefficient D*.
+
+    alpha: float or numpy array (any shape) of restitution coefficients in (0, 1].
+    """
+    if isinstance(alpha, (float, int)):
+        return _self_diffusion(float(alpha))
+    out = np.empty(alpha.shape)
+    for index, value in np.ndenumerate(alpha):
+        out[index] = _self_diffusion(float(value))
+    return out
+
+
+@numba.njit(cache=True)
+def shear_viscosity(alpha):
+    """Reduced shear viscosity eta*.
+
+    alpha: float or numpy array (any shape) of restitution coefficients in (0, 1].
+    """
+    if isinstance(alpha, (float, int)):
+        return _shear_viscosity(float(alpha))
+    out = np.empty(alpha.shape)
+    for index, value in np.ndenumerate(alpha):
+        out[index] = _shear_viscosity(float(value))
+    return out
+
+
+@numba.njit(cache=True)
+def thermal_conductivity(alpha):
+    """Reduced thermal conductivity kappa*.
+
+    alpha: float or numpy array (any shape) of restitution coefficients in (0, 1].
+    """
+    if isinstance(alpha, (float, int)):
+        return _thermal_conductivity(float(alpha))
+    out = np.empty(alpha.shape)
+    for index, value in np.ndenumerate(alpha):
+        out[index] = _thermal_conductivity(float(value))
+    return out
+
+
+@numba.njit(cache=True)
+def all_coefficients(alpha):
+    """All coefficients in COEFFICIENTS order.
+
+    A tuple of floats for a float alpha; for an array, an array of shape
+    (len(COEFFICIENTS),) + alpha.shape.
+    """
+    if isinstance(alpha, (float, int)):
+        return _all(float(alpha))
+    out = np.empty((6,) + alpha.shape)
+    for index, value in np.ndenumerate(alpha):
+        values = _all(float(value))
+        for k in range(6):
+            out[(k,) + index] = values[k]
+    return out
