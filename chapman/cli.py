@@ -66,10 +66,10 @@ def coeffs() -> None:
 )
 @click.option(
     "--hcs-cumulants",
-    type=click.IntRange(min=1),
+    type=click.IntRange(min=0),
     default=1,
     show_default=True,
-    help="Number of HCS Sonine coefficients a2..a_{K+1}.",
+    help="Number K of HCS Sonine coefficients a2..a_{K+1} (0: Maxwellian reference).",
 )
 @click.option(
     "--hcs-truncation",
@@ -86,27 +86,51 @@ def coeffs() -> None:
     help="Relative change between orders N-1 and N above which 'converged' is false.",
 )
 @click.option(
+    "--basis",
+    type=click.Choice(["sonine", "tail", "auto"]),
+    default="sonine",
+    show_default=True,
+    help="sonine: Sonine polynomials (exact matrices); tail: superposed Gaussians with an "
+    "exponential tail, converging at strong inelasticity (order = trial functions per "
+    "unknown); auto: sonine, and tail (order >= 16) where the Sonine sequence fails.",
+)
+@click.option(
     "--plot",
     type=click.Path(dir_okay=False),
     default=None,
-    help="Save the Sonine sequences vs N as a PNG.",
+    help="Save the Sonine sequences vs N as a PNG (sonine basis).",
 )
 @click.option(
     "--json",
     "as_json",
     is_flag=True,
     help="Print one JSON object: zeta, a2, eta, kappa, mu, D (reduced, BDKS units), "
-    "converged (bool), order, d, alpha, weight, reasons (list), "
-    "min_eigenvalue (per coefficient), sequences (per coefficient, N = 1..order).",
+    "eta_err, kappa_err, mu_err, D_err (error estimates: change from N-1 to N for sonine, "
+    "null at N = 1; change with basis size and width ratio for tail), converged (bool), "
+    "basis, order, d, alpha, weight, reasons (list), min_eigenvalue (per coefficient), "
+    "sequences (sonine: per coefficient, N = 1..order).",
 )
 def coeffs_mono(
-    d, alpha, order, weight, a2_terms, hcs_cumulants, hcs_truncation, rtol, plot, as_json
+    d,
+    alpha,
+    order,
+    weight,
+    a2_terms,
+    hcs_cumulants,
+    hcs_truncation,
+    rtol,
+    basis,
+    plot,
+    as_json,
 ) -> None:
     """Shear viscosity eta*, conductivity kappa*, mu*, self-diffusion D*, cooling rate zeta*."""
     from chapman.api import mono_result
 
+    if basis == "tail":
+        _emit_tail(int(d), alpha, order, weight, as_json)
+        return
     with warnings.catch_warnings():
-        warnings.simplefilter("ignore" if as_json else "default")
+        warnings.simplefilter("ignore" if as_json or basis == "auto" else "default")
         result = mono_result(
             int(d),
             alpha,
@@ -117,12 +141,23 @@ def coeffs_mono(
             hcs_cumulants=hcs_cumulants,
             hcs_truncation=hcs_truncation,
         )
+    if basis == "auto" and not result.converged:
+        _emit_tail(int(d), alpha, max(order, 16), weight, as_json)
+        return
     if plot:
         _plot_sequences(result, plot)
     if as_json:
         payload = result.as_dict()
+        errors = {
+            f"{key}_err": abs(seq[-1] - seq[-2]) if len(seq) > 1 else None
+            for key, seq in result.sequences.items()
+        }
         payload.update(
-            reasons=result.reasons, min_eigenvalue=result.min_eigenvalue, sequences=result.sequences
+            errors,
+            basis="sonine",
+            reasons=result.reasons,
+            min_eigenvalue=result.min_eigenvalue,
+            sequences=result.sequences,
         )
         click.echo(json.dumps(payload, sort_keys=True))
         return
@@ -281,6 +316,28 @@ def _emit(payload: dict, as_json: bool) -> None:
         return
     for key, value in payload.items():
         click.echo(f"  {key:>12} = {value}")
+
+
+def _emit_tail(d: int, alpha: float, order: int, weight: str, as_json: bool) -> None:
+    from chapman.tail import tail_result
+
+    if weight != "maxwell":
+        raise click.UsageError("--basis tail uses the BDKS reference; use --weight maxwell")
+    result = tail_result(d, alpha, order)
+    result["weight"] = weight
+    if as_json:
+        click.echo(json.dumps(result, sort_keys=True))
+        return
+    click.echo(
+        f"d={d} alpha={alpha} basis=tail order={order} "
+        f"({result['widths']} widths x {result['degree']} terms)"
+    )
+    for key in ("zeta", "a2", "eta", "kappa", "mu", "D"):
+        err = result.get(f"{key}_err")
+        tail = f"  +- {err:.2g}" if err is not None else ""
+        click.echo(f"  {key:>6} = {result[key]: .10g}{tail}")
+    status = "yes" if result["converged"] else "NO: " + "; ".join(result["reasons"])
+    click.echo(f"  converged: {status}")
 
 
 def _plot_sequences(result, path: str) -> None:

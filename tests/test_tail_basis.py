@@ -1,0 +1,43 @@
+"""The tail basis (superposed Gaussians): agreement with Sonine where Sonine converges,
+positivity and stability where it does not."""
+
+import warnings
+
+import pytest
+
+from chapman.mono import evaluate
+from chapman.spec import MonoSpec
+from chapman.tail import TailBasis, tail_coefficients, tail_result
+
+
+def test_agrees_with_converged_sonine_at_weak_inelasticity():
+    tail = tail_coefficients(3, 0.9, TailBasis.geometric(3, 2.0, 4))
+    sonine = evaluate(MonoSpec(3, 12), 0.9, warn=False)  # converged to ~1e-8 here
+    # 3 widths x 4 terms: measured basis error ~1e-7 for eta*, D* and ~1e-5 for kappa*, mu*
+    # (benchmarks/engine/results/tail.md); the bounds leave a factor ~10.
+    for key, rel in (("eta", 1e-6), ("D", 1e-6), ("kappa", 1e-4), ("mu", 1e-3)):
+        assert tail.values[key] == pytest.approx(sonine.values[key], rel=rel), key
+    assert tail.values["zeta"] == sonine.values["zeta"]  # same HCS, same convention
+
+
+def test_positive_and_stable_where_sonine_breaks_down():
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        sonine = evaluate(MonoSpec(3, 12), 0.3)
+    assert not sonine.converged and min(sonine.min_eigenvalue.values()) < 0
+    small = tail_coefficients(3, 0.3, TailBasis.geometric(3, 2.0, 3))
+    large = tail_coefficients(3, 0.3, TailBasis.geometric(4, 2.0, 4))
+    assert min(large.min_eigenvalue.values()) > 0  # the truncated operators stay positive
+    # eta* and D* settle quickly (4e-5 between these bases, measured); kappa*, mu* slower
+    for key, rel in (("eta", 2e-4), ("D", 2e-4), ("kappa", 2e-2), ("mu", 3e-2)):
+        assert small.values[key] == pytest.approx(large.values[key], rel=rel), key
+
+
+def test_result_reports_errors_and_convergence():
+    result = tail_result(2, 0.7, order=8)
+    for key in ("eta", "kappa", "mu", "D"):
+        assert result[f"{key}_err"] >= 0
+    assert isinstance(result["converged"], bool)
+    assert result["widths"] * result["degree"] == 8
+    with pytest.raises(ValueError, match="alpha must be in"):
+        tail_result(2, 0.0)
