@@ -12,16 +12,10 @@ import warnings
 
 import click
 
+from chapman.mono import COEFFICIENTS
 from chapman.spec import WEIGHTS
 
-QUANTITIES = {
-    "zeta": "cooling_rate",
-    "a2": "hcs_a2",
-    "eta": "shear_viscosity",
-    "kappa": "thermal_conductivity",
-    "mu": "heat_flux_density_coefficient",
-    "D": "self_diffusion",
-}
+QUANTITIES = COEFFICIENTS  # short CLI names -> long names of the API and generated code
 
 
 @click.group()

@@ -72,6 +72,16 @@ def poly_value(poly: fmpq_poly, alpha: mpmath.mpf) -> mpmath.mpf:
     return mpmath.mpf(int(exact.p)) / int(exact.q)
 
 
+def to_mpf(value) -> mpmath.mpf:
+    """A Fraction (or fmpq) at the working precision."""
+    num, den = (
+        (value.numerator, value.denominator)
+        if hasattr(value, "numerator")
+        else (int(value.p), int(value.q))
+    )
+    return mpmath.mpf(num) / den
+
+
 def exact_rational(value: mpmath.mpf | float) -> fmpq:
     man, exp = mpmath.mpf(value).man_exp
     if exp >= 0:

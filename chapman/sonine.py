@@ -71,6 +71,14 @@ def maxwell_average(poly: fmpq_mpoly, d: int) -> dict[int, Fraction]:
     return out
 
 
+def x_coefficients(poly: fmpq_mpoly) -> list[Fraction]:
+    """Coefficients of a polynomial in x alone, by power."""
+    out: dict[int, Fraction] = {}
+    for raw, c in zip(poly.monoms(), poly.coeffs(), strict=True):
+        out[int(raw[_X_INDEX])] = Fraction(int(c.p), int(c.q))
+    return [out.get(i, Fraction(0)) for i in range(max(out, default=0) + 1)]
+
+
 def substitute_x(poly: fmpq_mpoly, value: fmpq_mpoly) -> fmpq_mpoly:
     """poly(x -> value), e.g. x -> a^2 + U for particle 1 before the collision."""
     gens = list(CTX.gens())

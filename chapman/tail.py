@@ -22,14 +22,13 @@ linearly dependent, hence the precision).
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from fractions import Fraction
 
 import mpmath
 
 from chapman.collision import X1, X1_POST, X2, tensor_contractions
 from chapman.gaussian import maxwell_moment
 from chapman.hcs import HCSSystem
-from chapman.linalg import poly_value
+from chapman.linalg import poly_value, to_mpf
 from chapman.mixture.pair import PairMoments
 from chapman.sonine import (
     RANK_SCALAR,
@@ -57,13 +56,9 @@ class TailBasis:
         return [(theta, k) for theta in self.widths for k in range(self.degree)]
 
 
-def _mp(value: Fraction) -> mpmath.mpf:
-    return mpmath.mpf(value.numerator) / value.denominator
-
-
 def _moment(m: int, d: int, theta) -> mpmath.mpf:
     """<c^(2m)> over the Gaussian of per-component variance theta/2."""
-    return _mp(maxwell_moment(m, d)) * theta**m
+    return to_mpf(maxwell_moment(m, d)) * theta**m
 
 
 def _s2_polynomial(d: int):
@@ -138,7 +133,7 @@ class TailSystem:
     def _source(self, l: int) -> mpmath.mpf:
         """Projection of the BDKS source on T x^l (``transport.source_density``)."""
         series = maxwell_average(source_density(self.problem, self.d) * X**l, self.d)
-        return sum((_mp(v) * self.a2**e for e, v in series.items()), mpmath.mpf(0))
+        return sum((to_mpf(v) * self.a2**e for e, v in series.items()), mpmath.mpf(0))
 
     def _functional(self, theta, k: int) -> mpmath.mpf:
         if self.problem == "shear":
@@ -159,7 +154,7 @@ PREFACTOR = {
 def _solve(system: TailSystem, zeta, coupled=None):
     coll, drift, mass, source, functional = system.matrices()
     shift = SHAPES[system.problem].drift_shift
-    op = coll + zeta / 2 * drift + _mp(shift) * zeta * mass
+    op = coll + zeta / 2 * drift + to_mpf(shift) * zeta * mass
     rhs = source.copy()
     if coupled is not None:
         rhs += zeta * (mass * coupled)

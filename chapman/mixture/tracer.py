@@ -15,15 +15,15 @@ units (n, T, masses, diameters as given); D is returned in units of length^2/tim
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from fractions import Fraction
 
 import mpmath
 
 from chapman.collision import DOT_11POST, X1, X1_POST
 from chapman.gaussian import maxwell_moment
+from chapman.linalg import to_mpf
 from chapman.mixture.hcs import BinaryMixture, temperature_ratio
 from chapman.mixture.pair import PairMoments, sphere_area
-from chapman.sonine import RANK_VECTOR, sonine, sonine_index
+from chapman.sonine import RANK_VECTOR, sonine, sonine_index, x_coefficients
 from chapman.spec import check_order
 
 
@@ -33,18 +33,6 @@ class TracerDiffusion:
     sequence: list[float] = field(default_factory=list)  # orders 1..N
     gamma: float = 1.0  # T1/T
     zeta: float = 0.0  # cooling rate of the host
-
-
-def _coefficients(poly) -> list[Fraction]:
-    """Coefficients of a polynomial in x (Sonine polynomial) by power."""
-    out: dict[int, Fraction] = {}
-    for raw, c in zip(poly.monoms(), poly.coeffs(), strict=True):
-        out[int(raw[6])] = Fraction(int(c.p), int(c.q))
-    return [out.get(i, Fraction(0)) for i in range(max(out) + 1)]
-
-
-def _mp(value: Fraction) -> mpmath.mpf:
-    return mpmath.mpf(value.numerator) / value.denominator
 
 
 def tracer_diffusion(
@@ -77,7 +65,7 @@ def _solve(mix: BinaryMixture, hcs, order: int, n, temperature) -> TracerDiffusi
     pair = PairMoments(t1 / m1, temperature / m2, lam, d)
     rate = n * mix.diameter(0, 1) ** (d - 1) * sphere_area(d)  # host density x cross section
 
-    polys = [_coefficients(sonine(k, sonine_index(d, RANK_VECTOR))) for k in range(order)]
+    polys = [x_coefficients(sonine(k, sonine_index(d, RANK_VECTOR))) for k in range(order)]
     top = order  # highest power of x in the basis is order - 1
     monomial = [
         [pair.expectation(X1**i * (DOT_11POST * X1_POST**l - X1 * X1**l)) for l in range(top)]
@@ -85,7 +73,7 @@ def _solve(mix: BinaryMixture, hcs, order: int, n, temperature) -> TracerDiffusi
     ]
 
     def maxwell(power):  # <c^(2 power)>_M of the tracer's reduced Maxwellian
-        return _mp(maxwell_moment(power, d))
+        return to_mpf(maxwell_moment(power, d))
 
     size = order
     collision = mpmath.matrix(size, size)
@@ -98,18 +86,18 @@ def _solve(mix: BinaryMixture, hcs, order: int, n, temperature) -> TracerDiffusi
             for i, pi in enumerate(p):
                 for j, qj in enumerate(q):
                     if pi and qj:
-                        total += _mp(pi * qj) * beta ** (i + j) * monomial[i][j]
+                        total += to_mpf(pi * qj) * beta ** (i + j) * monomial[i][j]
             collision[l, k] = rate * total
             # -<c^2 (q + 2 c^2 q') p> v01^2 : the drift projected on the test function
             dr = mpmath.mpf(0)
             for i, pi in enumerate(p):
                 for j, qj in enumerate(q):
                     if pi and qj:
-                        dr -= _mp(pi * qj) * (1 + 2 * j) * maxwell(1 + i + j)
+                        dr -= to_mpf(pi * qj) * (1 + 2 * j) * maxwell(1 + i + j)
             drift[l, k] = dr * v01_sq
-        source[l] = -v01_sq * sum((_mp(qj) * maxwell(1 + j) for j, qj in enumerate(q)), 0)
+        source[l] = -v01_sq * sum((to_mpf(qj) * maxwell(1 + j) for j, qj in enumerate(q)), 0)
     for k, p in enumerate(polys):
-        moment[k] = v01_sq * sum((_mp(pi) * maxwell(1 + i) for i, pi in enumerate(p)), 0)
+        moment[k] = v01_sq * sum((to_mpf(pi) * maxwell(1 + i) for i, pi in enumerate(p)), 0)
 
     zeta = mpmath.mpf(hcs.zeta)
     sequence = []

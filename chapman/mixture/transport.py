@@ -35,23 +35,13 @@ import mpmath
 
 from chapman.collision import X1, X1_POST, X2, tensor_contractions
 from chapman.gaussian import maxwell_moment
+from chapman.linalg import to_mpf
 from chapman.mixture.hcs import BinaryMixture, hcs_state
 from chapman.mixture.pair import PairMoments, sphere_area
-from chapman.sonine import RANK_TENSOR, RANK_VECTOR, sonine, sonine_index
+from chapman.sonine import RANK_TENSOR, RANK_VECTOR, sonine, sonine_index, x_coefficients
 from chapman.spec import check_order
 
 KEYS = ("D", "Dp", "Dprime", "Ddoubleprime", "L", "lambda", "eta")
-
-
-def _coefficients(poly) -> list[Fraction]:
-    out: dict[int, Fraction] = {}
-    for raw, c in zip(poly.monoms(), poly.coeffs(), strict=True):
-        out[int(raw[6])] = Fraction(int(c.p), int(c.q))
-    return [out.get(i, Fraction(0)) for i in range(max(out) + 1)]
-
-
-def _mp(value: Fraction) -> mpmath.mpf:
-    return mpmath.mpf(value.numerator) / value.denominator
 
 
 @dataclass
@@ -97,7 +87,7 @@ class MixtureSystem:
     def __init__(self, state: MixtureState, rank: int, terms: int) -> None:
         self.state, self.rank, self.terms = state, rank, terms
         d = state.mix.d
-        self.polys = [_coefficients(sonine(k, sonine_index(d, rank))) for k in range(terms)]
+        self.polys = [x_coefficients(sonine(k, sonine_index(d, rank))) for k in range(terms)]
 
     @cached_property
     def _pairs(self):
@@ -136,7 +126,7 @@ class MixtureSystem:
         for a, pa in enumerate(self.polys[k]):
             for b, qb in enumerate(self.polys[l]):
                 if pa and qb:
-                    total += _mp(pa * qb) * beta_trial**a * beta_test**b * table[a][b]
+                    total += to_mpf(pa * qb) * beta_trial**a * beta_test**b * table[a][b]
         return total
 
     @cached_property
@@ -169,43 +159,35 @@ class MixtureSystem:
             for b, qb in enumerate(poly_l):
                 if pa and qb:
                     f = 1 if factor is None else factor(b)
-                    total += _mp(pa * qb) * f * _mp(maxwell_moment(weight_power + a + b, d))
+                    total += to_mpf(pa * qb) * f * to_mpf(maxwell_moment(weight_power + a + b, d))
         return total
 
     def _scale(self, i):
         """n_i v0i^(2 r) with v0i^2 = 1/beta_i: the dimension of int psi . X."""
         return self.state.number(i) * (1 / self.state.beta(i)) ** self.rank
 
-    @cached_property
-    def mass(self) -> mpmath.matrix:
+    def _block_diagonal(self, test_factor=None) -> mpmath.matrix:
+        """sum over species of <T:T S_l S_k (test_factor)> n_i v0i^(2r): per-species blocks."""
         t = self.terms
         out = mpmath.matrix(2 * t, 2 * t)
-        tt = 1 if self.rank == RANK_VECTOR else Fraction(self.state.mix.d - 1, self.state.mix.d)
+        d = self.state.mix.d
+        tt = Fraction(1) if self.rank == RANK_VECTOR else Fraction(d - 1, d)
         for i in (0, 1):
             for l in range(t):
                 for k in range(t):
-                    avg = self._average(i, self.rank, self.polys[l], self.polys[k])
-                    out[i * t + l, i * t + k] = _mp(Fraction(tt)) * self._scale(i) * avg
+                    avg = self._average(i, self.rank, self.polys[l], self.polys[k], test_factor)
+                    out[i * t + l, i * t + k] = to_mpf(tt) * self._scale(i) * avg
         return out
 
     @cached_property
+    def mass(self) -> mpmath.matrix:
+        """int psi . X."""
+        return self._block_diagonal()
+
+    @cached_property
     def drift(self) -> mpmath.matrix:
-        """int psi . d/dV.(V X) = -int X (V . d/dV) psi."""
-        t = self.terms
-        out = mpmath.matrix(2 * t, 2 * t)
-        tt = 1 if self.rank == RANK_VECTOR else Fraction(self.state.mix.d - 1, self.state.mix.d)
-        for i in (0, 1):
-            for l in range(t):
-                for k in range(t):
-                    avg = self._average(
-                        i,
-                        self.rank,
-                        self.polys[l],
-                        self.polys[k],
-                        factor=lambda b: self.rank + 2 * b,
-                    )
-                    out[i * t + l, i * t + k] = -_mp(Fraction(tt)) * self._scale(i) * avg
-        return out
+        """int psi . d/dV.(V X) = -int X (V . d/dV) psi, with (V . d/dV) V^r x^b = (r + 2b)."""
+        return -self._block_diagonal(lambda b: self.rank + 2 * b)
 
     def moment(self, i: int, power: int, l: int):
         """<c^(2 power) S_l>_M of species i (power counts the tensor factor)."""

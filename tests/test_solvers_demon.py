@@ -1,0 +1,109 @@
+"""Maxwell demon (seed 002): critical point, amplitude, diagram, profiles, power."""
+
+from __future__ import annotations
+
+import math
+
+import mpmath
+import numpy as np
+import pytest
+
+from solvers import compartments as dm
+from solvers.open_column import column_theory
+
+
+def test_critical_point_six_digits():
+    x0, a0 = dm.critical_point()
+    assert x0 * math.tanh(x0) == pytest.approx(1.0, abs=1e-15)
+    # Paper: xi_0 ~ 1.20, A_0 ~ 0.31 (two digits); the six digits below come out of the code
+    # and are pinned here so that a regression shows.
+    assert round(x0, 6) == 1.199679 and round(a0, 6) == 0.312584
+    assert round(x0, 2) == 1.20 and round(a0, 2) == 0.31
+
+
+def test_amplitude_against_numerical_derivatives():
+    # Independent route: mpmath numerical differentiation of f at 30 digits.
+    x0, a0 = dm.critical_point()
+    with mpmath.workdps(30):
+        f = dm._f_mp
+        f2 = mpmath.diff(f, mpmath.mpf(x0), 2)
+        f3 = mpmath.diff(f, mpmath.mpf(x0), 3)
+        assert float(mpmath.diff(f, mpmath.mpf(x0), 1)) == pytest.approx(0, abs=1e-15)
+        assert a0 == pytest.approx(float(-3 * f2 / (2 * x0**2 * f3)), rel=1e-12)
+
+
+def test_amplitude_against_the_diagram():
+    # eps^2/(xi_m - xi_0) -> A_0 with a correction linear in xi_m - xi_0 (Landau expansion).
+    x0, a0 = dm.critical_point()
+    r = [float(dm.asymmetry(x0 + dx)) ** 2 / dx for dx in (2e-4, 1e-4)]
+    assert abs(r[1] - a0) < abs(r[0] - a0)
+    # Richardson extrapolation removes the linear term: residual O(dx^2) ~ 1e-8.
+    assert 2 * r[1] - r[0] == pytest.approx(a0, rel=1e-6)
+
+
+def test_f_and_derivative():
+    x = np.linspace(0.01, 6, 50)
+    ref = (2 * x + np.sinh(2 * x)) / np.cosh(x) ** 2
+    assert np.allclose(dm.f(x), ref, rtol=1e-14)
+    h = 1e-6
+    assert np.allclose(dm.f_prime(x), (dm.f(x + h) - dm.f(x - h)) / (2 * h), atol=1e-8)
+
+
+def test_diagram_solves_equal_pressures_and_is_unique():
+    xm = np.linspace(0.05, 5, 1000)
+    dg = dm.bifurcation_diagram(xm)
+    up = xm > dg.xi0
+    assert np.all(dg.eps[~up] == 0) and np.all(dg.eps[up] > 0) and np.all(dg.eps < 0.5)
+    xl = xm * (1 - 2 * dg.eps)
+    xr = xm * (1 + 2 * dg.eps)
+    assert np.allclose(dm.f(xl[up]), dm.f(xr[up]), rtol=1e-13, atol=0)
+    # Uniqueness: f(x) - f(2 xi_m - x) changes sign once on (0, xi_0) (dense scan).
+    for x_m in (1.21, 2.0, 4.0):
+        x = np.linspace(1e-6, dg.xi0, 20001)
+        h = dm.f(x) - dm.f(2 * x_m - x)
+        assert np.count_nonzero(np.diff(np.sign(h))) == 1
+    assert np.all(np.diff(dg.eps[up]) > 0)  # eps grows with xi_m
+
+
+def test_dilute_compartment_population_saturates():
+    # "the number of particles in one of the compartments ... approaches a fixed value"
+    lim = dm.xi_left_limit()
+    assert float(dm.f(lim)) == pytest.approx(2.0, rel=1e-14)
+    assert dm.state(30.0).xi_l == pytest.approx(lim, rel=1e-8)
+
+
+def test_asymmetric_state_dissipates_more():
+    # Paper: "the power dissipated ... is larger in the asymmetric stable state".
+    for x_m in (1.21, 1.5, 2.03, 3.0, 5.0):
+        assert dm.power_ratio(x_m) > 1
+
+
+def test_profiles_hold_the_particles_and_share_the_pressure():
+    th = column_theory(2, 0.95, 1)
+    st = dm.state(2.03)
+    T0 = dm.wall_temperature(th, st, 1.0)
+    prl = dm.compartment_profile(th, st.xi_l, T0, 20.0, n_points=4001)
+    prr = dm.compartment_profile(th, st.xi_r, T0, 20.0, n_points=4001)
+    assert prl.p == pytest.approx(prr.p, rel=1e-13)
+    assert prl.x[-1] == pytest.approx(20.0, rel=1e-14)
+    for pr in (prl, prr):
+        # int n dx = N_c = xi_c/(C sqrt a): trapezoid on 4001 points, error < 1e-5
+        assert np.trapezoid(pr.n, pr.x) == pytest.approx(pr.xi_c / (th.C * th.sqrt_a),
+                                                         rel=1e-5)
+    # Energy balance fixing T0: v_b p 2S = S (q_l + q_r), checked through the total power.
+    D = dm.dissipated_power(th, st, 1.0, 20.0, 50.0)
+    assert D == pytest.approx(2 * 50.0 * 1.0 * prl.p, rel=1e-13)
+
+
+def test_bad_input():
+    with pytest.raises(ValueError, match="xi_m"):
+        dm.asymmetry(-1.0)
+    with pytest.raises(ValueError, match="no asymmetric state"):
+        dm.state(1.0, "asymmetric")
+    with pytest.raises(ValueError, match="branch"):
+        dm.state(2.0, "left")
+    th = column_theory(2, 0.95, 1)
+    with pytest.raises(ValueError, match="T0"):
+        dm.compartment_profile(th, 1.0, -1.0, 1.0)
+    with pytest.raises(ValueError, match="number of particles"):
+        dm.xi_m_of(th, 0, 50.0)
