@@ -35,6 +35,9 @@ def test_elastic_conservation_and_no_overlap(d: int, phi: float) -> None:
     assert np.max(np.abs(p1 - p0)) < 1e-12 * st.n * math.sqrt(2 * e0 / (d * st.n))
     # Contact is reached to round-off, never crossed beyond it.
     assert overlap_gap(st) > -1e-9
+    # The O(N) cell-based overlap check agrees with the all-pairs one.
+    r, _ = st.synced()
+    assert overlap_gap(st) == ev.min_pair_gap(r, st.sig, st.L, st.per)[0]
 
 
 def test_enskog_collision_rate_3d() -> None:

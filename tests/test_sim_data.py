@@ -92,3 +92,19 @@ def test_committed_conservation_1e7() -> None:
         assert abs(r["energy_rel_drift"]) < 1e-10
         assert r["momentum_rel_drift"] < 1e-12
         assert r["min_gap"] > -1e-9
+
+
+def test_committed_hcs_diffusion_matches_engine() -> None:
+    # Cross-check with the symbolic engine (chapman.api, Sonine order 4, Maxwellian
+    # weight): self-diffusion D* of the committed MD (Enskog-corrected D* chi(phi)).
+    import warnings
+
+    from chapman.api import mono_coefficients
+
+    for r in _load("hcs.json")["rows"]:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # the engine warns on slow Sonine convergence
+            ref = mono_coefficients(r["d"], r["alpha"], order=4, weight="maxwell")
+        # 3 sigma of the independent-run mean + 1% for the remaining Sonine truncation.
+        tol = 3 * r["D_enskog_corrected_err"] + 0.01 * ref["D"]
+        assert r["D_enskog_corrected"] == pytest.approx(ref["D"], abs=tol), (r, ref["D"])

@@ -1,0 +1,343 @@
+"""``md`` click group: event-driven MD scenes from the command line.
+
+Units: m = sigma = k_B = 1 (T = m <c^2>/d).  Errors in the input print one line and exit
+with status 2; inelastic collapse exits with status 3.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from collections.abc import Callable
+from functools import wraps
+from typing import Any
+
+import click
+import numpy as np
+
+from sim.state import CollapseError
+
+
+def _fail_cleanly(fn: Callable[..., Any]) -> Callable[..., Any]:
+    @wraps(fn)
+    def wrapper(*args: Any, **kwargs: Any) -> Any:
+        try:
+            return fn(*args, **kwargs)
+        except ValueError as exc:
+            click.echo(f"error: {exc}", err=True)
+            sys.exit(2)
+        except CollapseError as exc:
+            click.echo(f"error: {exc}", err=True)
+            sys.exit(3)
+
+    return wrapper
+
+
+def _emit(as_json: bool, head: dict[str, Any]) -> None:
+    clean = {k: (float(v) if isinstance(v, np.floating | float) else v) for k, v in head.items()}
+    if as_json:
+        click.echo(json.dumps(clean, sort_keys=True))
+    else:
+        for k, v in clean.items():
+            click.echo(f"{k:>28s} = {v}")
+
+
+def _plot(path: str, draw: Callable[[Any], None]) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig = plt.figure(figsize=(9, 4))
+    draw(fig)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+@click.group(name="md")
+def md() -> None:
+    """Event-driven MD of smooth inelastic hard disks/spheres (m = sigma = k_B = 1)."""
+
+
+@md.command("hcs")
+@click.option("--d", "d", type=int, default=3, show_default=True, help="dimension, 2 or 3")
+@click.option("--alpha", type=float, default=0.9, show_default=True, help="restitution (0,1]")
+@click.option("--n", "n", type=int, default=2000, show_default=True, help="number of particles")
+@click.option("--phi", type=float, default=0.01, show_default=True, help="packing fraction")
+@click.option("--coll-per-particle", type=float, default=60.0, show_default=True)
+@click.option("--transient", type=float, default=5.0, show_default=True,
+              help="collisions per particle discarded before the fits")
+@click.option("--tc", type=float, default=0.0, show_default=True,
+              help="TC model duration (0 = off); collisions within tc are elastic")
+@click.option("--seed", type=int, default=0, show_default=True)
+@click.option("--out", type=click.Path(dir_okay=False), default=None, help="results .h5")
+@click.option("--checkpoint", type=click.Path(dir_okay=False), default=None,
+              help="checkpoint .h5 (resumed from if it exists)")
+@click.option("--plot", type=click.Path(dir_okay=False), default=None, help="figure .png")
+@click.option("--json", "as_json", is_flag=True, help="print one JSON object")
+@_fail_cleanly
+def hcs_cmd(d: int, alpha: float, n: int, phi: float, coll_per_particle: float,
+            transient: float, tc: float, seed: int, out: str | None, checkpoint: str | None,
+            plot: str | None, as_json: bool) -> None:
+    """Homogeneous cooling state in a periodic box.
+
+    JSON keys: zeta, zeta_err (zeta* = -d ln T/ds, ds = nu0 dt, Boltzmann nu0), a2, a2_err
+    (fourth cumulant), D, D_err (D* = n m D/eta0 from the MSD), collisions_per_second,
+    plus zeta_enskog_corrected = zeta/chi, D_enskog_corrected = D chi, chi (contact value),
+    flow_max (coarse-momentum energy over its noise value: ~1 = homogeneous), n_collisions,
+    wall_time_s, tc_elastic_collisions, and the theory (first Sonine, van Noije & Ernst
+    1998) zeta_theory, a2_theory.  Errors: one standard deviation from block averages.
+    """
+    from sim.experiments import run_hcs
+    from sim.io import write_results
+    from sim.observables import a2_sonine, zeta_sonine
+
+    if d not in (2, 3):
+        raise ValueError(f"d must be 2 or 3, got {d}")
+    if not 0 < alpha <= 1:
+        raise ValueError(f"alpha must be in (0, 1], got {alpha}")
+    head, series, st = run_hcs(d=d, alpha=alpha, n=n, phi=phi,
+                               coll_per_particle=coll_per_particle, transient=transient,
+                               seed=seed, tc=tc, checkpoint=checkpoint,
+                               progress=not as_json)
+    head["zeta_theory"] = zeta_sonine(d, alpha)
+    head["a2_theory"] = a2_sonine(d, alpha)
+    if out:
+        write_results(out, st.params, series, head)
+    if plot:
+        def draw(fig: Any) -> None:
+            ax1, ax2 = fig.subplots(1, 2)
+            ax1.semilogy(series["s"], series["T"])
+            ax1.set_xlabel("s = int nu0 dt")
+            ax1.set_ylabel("T")
+            ax2.plot(series["coll_per_particle"], series["a2"], lw=0.8)
+            ax2.axhline(head["a2_theory"], color="k", ls="--", label="Sonine")
+            ax2.set_xlabel("collisions per particle")
+            ax2.set_ylabel("a2")
+            ax2.legend()
+        _plot(plot, draw)
+    _emit(as_json, head)
+
+
+@md.command("column")
+@click.option("--alpha", type=float, default=0.95, show_default=True)
+@click.option("--n-x", type=float, default=6.0, show_default=True,
+              help="particles per unit floor length")
+@click.option("--width", type=float, default=50.0, show_default=True, help="periodic width")
+@click.option("--v-b", type=float, default=6.0, show_default=True, help="sawtooth wall speed")
+@click.option("--g", type=float, default=1.0, show_default=True, help="gravity")
+@click.option("--t-equil", type=float, default=500.0, show_default=True)
+@click.option("--t-run", type=float, default=5000.0, show_default=True)
+@click.option("--dz", type=float, default=2.5, show_default=True)
+@click.option("--seed", type=int, default=0, show_default=True)
+@click.option("--out", type=click.Path(dir_okay=False), default=None)
+@click.option("--plot", type=click.Path(dir_okay=False), default=None)
+@click.option("--json", "as_json", is_flag=True)
+@_fail_cleanly
+def column_cmd(alpha: float, n_x: float, width: float, v_b: float, g: float, t_equil: float,
+               t_run: float, dz: float, seed: int, out: str | None, plot: str | None,
+               as_json: bool) -> None:
+    """Open vibrated column (seed 000): 2D disks, sawtooth floor, gravity, no lid.
+
+    JSON keys: n, z_density_max, n_max, z_T_min, T_min, T_top (k_B = 1; Brey et al. use
+    k_B = 1/2, i.e. twice these temperatures), power_injected, power_dissipated (per unit
+    floor length), collisions, sim_time, wall_time_s, min_gap.
+    """
+    from sim.experiments import run_column
+    from sim.io import write_results
+
+    head, prof, st = run_column(alpha=alpha, n_x=n_x, width=width, v_b=v_b, g=g, seed=seed,
+                                t_equil=t_equil, t_run=t_run, dz=dz, progress=not as_json)
+    if out:
+        write_results(out, st.params, prof, head)
+    if plot:
+        def draw(fig: Any) -> None:
+            ax1, ax2 = fig.subplots(1, 2)
+            ax1.plot(prof["z"], prof["n"])
+            ax1.set_xlabel("z")
+            ax1.set_ylabel("n")
+            ok = prof["n"] * dz * width > 0.05
+            ax2.plot(prof["z"][ok], prof["T"][ok], label="T")
+            ax2.plot(prof["z"][ok], prof["T_x"][ok], lw=0.7, label="T_x")
+            ax2.plot(prof["z"][ok], prof["T_z"][ok], lw=0.7, label="T_z")
+            ax2.set_xlabel("z")
+            ax2.set_ylabel("T (k_B = 1)")
+            ax2.legend()
+        _plot(plot, draw)
+    _emit(as_json, head)
+
+
+@md.command("compartments")
+@click.option("--alpha", type=float, default=0.95, show_default=True)
+@click.option("--n", "n", type=int, default=700, show_default=True)
+@click.option("--half-width", type=float, default=50.0, show_default=True, help="S")
+@click.option("--height", type=float, default=140.0, show_default=True, help="L (lid)")
+@click.option("--gap", type=float, default=50.0, show_default=True, help="h")
+@click.option("--v-b", type=float, default=1.0, show_default=True)
+@click.option("--t-equil", type=float, default=2000.0, show_default=True)
+@click.option("--t-run", type=float, default=20000.0, show_default=True)
+@click.option("--seed", type=int, default=2, show_default=True)
+@click.option("--out", type=click.Path(dir_okay=False), default=None)
+@click.option("--plot", type=click.Path(dir_okay=False), default=None)
+@click.option("--json", "as_json", is_flag=True)
+@_fail_cleanly
+def compartments_cmd(alpha: float, n: int, half_width: float, height: float, gap: float,
+                     v_b: float, t_equil: float, t_run: float, seed: int, out: str | None,
+                     plot: str | None, as_json: bool) -> None:
+    """Two compartments without gravity (seed 002): sawtooth floor, dividing wall above h.
+
+    JSON keys: n, eps (= (N - 2 <N_left>)/(2N)), abs_eps, eps_err, power_injected,
+    power_dissipated, collisions, sim_time, wall_time_s, min_gap.
+    """
+    from sim.experiments import run_compartments
+    from sim.io import write_results
+
+    head, data, st = run_compartments(alpha=alpha, n=n, half_width=half_width, height=height,
+                                      gap=gap, v_b=v_b, seed=seed, t_equil=t_equil,
+                                      t_run=t_run)
+    if out:
+        write_results(out, st.params, data, head)
+    if plot:
+        def draw(fig: Any) -> None:
+            ax1, ax2 = fig.subplots(1, 2)
+            ax1.plot(data["t"], data["n_left"], label="left")
+            ax1.plot(data["t"], n - data["n_left"], label="right")
+            ax1.set_xlabel("t")
+            ax1.set_ylabel("population")
+            ax1.legend()
+            ax2.plot(data["z"], data["n_l"], label="n left")
+            ax2.plot(data["z"], data["n_r"], label="n right")
+            ax2.set_xlabel("z")
+            ax2.legend()
+        _plot(plot, draw)
+    _emit(as_json, head)
+
+
+def _profile_plot(path: str, res: dict[str, Any], labels: list[str]) -> None:
+    def draw(fig: Any) -> None:
+        ax1, ax2 = fig.subplots(1, 2)
+        n = np.atleast_2d(res["n"])
+        temp = np.atleast_2d(res["T"])
+        for k, lab in enumerate(labels):
+            ax1.plot(res["z"], n[k], label=lab)
+            ax2.plot(res["z"], temp[k], label=lab)
+        ax1.set_xlabel("z")
+        ax1.set_ylabel("n")
+        ax2.set_xlabel("z")
+        ax2.set_ylabel("T")
+        ax1.legend()
+    _plot(path, draw)
+
+
+@md.command("binary-column")
+@click.option("--n1", type=int, default=600, show_default=True)
+@click.option("--n2", type=int, default=600, show_default=True)
+@click.option("--m1", type=float, default=1.0, show_default=True)
+@click.option("--m2", type=float, default=3.0, show_default=True)
+@click.option("--s1", type=float, default=1.0, show_default=True)
+@click.option("--s2", type=float, default=1.0, show_default=True)
+@click.option("--a11", type=float, default=0.9, show_default=True)
+@click.option("--a22", type=float, default=0.9, show_default=True)
+@click.option("--a12", type=float, default=0.9, show_default=True)
+@click.option("--width", type=float, default=20.0, show_default=True)
+@click.option("--v-b", type=float, default=8.0, show_default=True)
+@click.option("--g", type=float, default=1.0, show_default=True)
+@click.option("--d", "d", type=int, default=3, show_default=True)
+@click.option("--t-equil", type=float, default=300.0, show_default=True)
+@click.option("--t-run", type=float, default=1000.0, show_default=True)
+@click.option("--tc", type=float, default=0.0, show_default=True)
+@click.option("--seed", type=int, default=1, show_default=True)
+@click.option("--out", type=click.Path(dir_okay=False), default=None)
+@click.option("--plot", type=click.Path(dir_okay=False), default=None)
+@click.option("--json", "as_json", is_flag=True)
+@_fail_cleanly
+def binary_column_cmd(t_equil: float, t_run: float, out: str | None, plot: str | None,
+                      as_json: bool, **build: Any) -> None:
+    """Binary mixture above a sawtooth floor under gravity (scene 001), periodic sides.
+
+    JSON keys: n, z_mean_1, z_mean_2 (mean height of each species), power_injected,
+    power_dissipated (per unit time), collisions, sim_time, tc_elastic_collisions,
+    min_gap, wall_time_s.
+    """
+    from sim.experiments import run_binary_column
+    from sim.io import write_results
+
+    head, res, st = run_binary_column(t_equil=t_equil, t_run=t_run, progress=not as_json,
+                                      **build)
+    if out:
+        write_results(out, st.params, res, head)
+    if plot:
+        _profile_plot(plot, res, ["species 1", "species 2"])
+    _emit(as_json, head)
+
+
+@md.command("two-walls")
+@click.option("--alpha", type=float, default=0.9, show_default=True)
+@click.option("--n", "n", type=int, default=400, show_default=True)
+@click.option("--gap", type=float, default=100.0, show_default=True,
+              help="distance between the walls")
+@click.option("--width", type=float, default=40.0, show_default=True)
+@click.option("--v-b", type=float, default=1.0, show_default=True)
+@click.option("--t-equil", type=float, default=500.0, show_default=True)
+@click.option("--t-run", type=float, default=2000.0, show_default=True)
+@click.option("--seed", type=int, default=4, show_default=True)
+@click.option("--out", type=click.Path(dir_okay=False), default=None)
+@click.option("--plot", type=click.Path(dir_okay=False), default=None)
+@click.option("--json", "as_json", is_flag=True)
+@_fail_cleanly
+def two_walls_cmd(t_equil: float, t_run: float, out: str | None, plot: str | None,
+                  as_json: bool, **build: Any) -> None:
+    """2D gas between two opposed sawtooth walls, no gravity (scene 004).
+
+    JSON keys: n, P_zz_bulk, P_zz_rel_spread (normal stress across the gap, uniform in
+    the steady state), anisotropy_bulk (T_z/T_x in the middle half), power_injected,
+    power_dissipated, collisions, sim_time, tc_elastic_collisions, min_gap, wall_time_s.
+    """
+    from sim.experiments import run_two_walls
+    from sim.io import write_results
+
+    head, res, st = run_two_walls(t_equil=t_equil, t_run=t_run, progress=not as_json, **build)
+    if out:
+        write_results(out, st.params, res, head)
+    if plot:
+        _profile_plot(plot, res, ["gas"])
+    _emit(as_json, head)
+
+
+@md.command("vibrated-bed")
+@click.option("--alpha", type=float, default=0.68, show_default=True)
+@click.option("--n", "n", type=int, default=110, show_default=True)
+@click.option("--side", type=float, default=7.82, show_default=True)
+@click.option("--amplitude", type=float, default=0.902, show_default=True)
+@click.option("--frequency", type=float, default=0.551, show_default=True)
+@click.option("--tc", type=float, default=1e-4, show_default=True)
+@click.option("--t-equil", type=float, default=200.0, show_default=True)
+@click.option("--t-run", type=float, default=400.0, show_default=True)
+@click.option("--seed", type=int, default=3, show_default=True)
+@click.option("--out", type=click.Path(dir_okay=False), default=None)
+@click.option("--plot", type=click.Path(dir_okay=False), default=None)
+@click.option("--json", "as_json", is_flag=True)
+@_fail_cleanly
+def vibrated_bed_cmd(t_equil: float, t_run: float, out: str | None, plot: str | None,
+                     as_json: bool, **build: Any) -> None:
+    """3D bed on a sinusoidal floor A sin(2 pi f t) under gravity (scene 003; sigma = g = 1).
+
+    Profiles are phase-resolved (8 phase bins).  JSON keys: n, power_injected,
+    power_dissipated, collisions, sim_time, tc_elastic_collisions (TC model, on by
+    default), min_gap, wall_time_s.
+    """
+    from sim.experiments import run_vibrated_bed
+    from sim.io import write_results
+
+    head, res, st = run_vibrated_bed(t_equil=t_equil, t_run=t_run, progress=not as_json,
+                                     **build)
+    if out:
+        write_results(out, st.params, res, head)
+    if plot:
+        _profile_plot(plot, res, [f"phase {k}/8" for k in range(8)])
+    _emit(as_json, head)
+
+
+if __name__ == "__main__":
+    md()

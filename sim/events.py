@@ -1,0 +1,815 @@
+"""Compiled event-driven kernel: event prediction, indexed heap, cell lists, the event loop.
+
+Units: any consistent set (the scenes use m = sigma = 1). Times, lengths and velocities
+are in those units; the vertical axis is the last one (index d-1), gravity points to -z.
+
+Design (see /work/shared/notes/EDMD.md): one scheduled event per particle (its earliest),
+kept in an indexed binary min-heap; a pair event is valid while the partner's collision
+counter equals the value stored when it was scheduled (lazy invalidation, nothing is
+deleted).  Particles carry their own time ``tp`` (lazy update): only the particles
+involved in an event are advanced.  Pair prediction follows the stable algorithm of
+Bannerman, Strobl, Formella & Poeschel, Comput. Part. Mech. 1, 191 (2014): approaching
+pairs that overlap by round-off collide at once, and no negative time is ever scheduled.
+Everything runs inside :func:`run_kernel`; nothing is allocated per event.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+# Event types stored in ``evtype``.
+EV_NONE = 0
+EV_PAIR = 1
+EV_CELL = 2  # evp = 2*dim + (1 if upward)
+EV_FLOOR = 3
+EV_LID = 4
+EV_SIDE = 5  # evp = 2*dim + (1 if the upper wall)
+EV_WFACE = 6
+EV_WTIP = 7
+
+# Integer parameters ``ip``.
+IP_D = 0
+IP_N = 1
+IP_FLOOR = 2  # 0 none, 1 elastic, 2 sawtooth (v_z' = 2 v_b - v_z), 3 sinusoidal
+IP_LID = 3  # 0 none, 1 elastic, 2 sawtooth
+IP_WALL = 4  # internal vertical wall x = wall_x for z >= wall_h (2D, g = 0)
+IP_TC = 5
+IP_WINDOW = 6  # events per window of the inelastic-collapse detector
+IP_NHIST = 7
+IP_SIZE = 8
+
+FLOOR_NONE = 0
+FLOOR_ELASTIC = 1
+FLOOR_SAWTOOTH = 2
+FLOOR_SINE = 3
+
+# Float parameters ``fp``.
+FP_G = 0
+FP_VB = 1
+FP_LID = 2
+FP_WALLX = 3
+FP_WALLH = 4
+FP_TC = 5
+FP_COLLAPSE = 6  # window-duration ratio below which the run is declared collapsed
+FP_HISTDZ = 7
+FP_NU0C = 8  # nu0 = FP_NU0C * sqrt(T) (HCS scaled time), 0 disables it
+FP_AMP = 9  # sinusoidal floor amplitude
+FP_OMEGA = 10  # sinusoidal floor angular frequency
+FP_VBTOP = 11  # sawtooth lid speed (moving down): v_z' = -2 v_top - v_z
+FP_SIZE = 12
+
+# Accumulators ``acc`` (float64 so that the whole state is one kind of array).
+AC_T = 0  # current time
+AC_NPAIR = 1
+AC_NWALL = 2
+AC_NCELL = 3
+AC_NEV = 4
+AC_EDISS = 5  # energy dissipated in pair collisions
+AC_EINJ = 6  # energy injected by the floor
+AC_S = 7  # HCS scaled time s = int nu0 dt
+AC_EKIN = 8  # running kinetic energy (exact at chunk starts)
+AC_WSTART = 9  # time at the start of the current collapse window
+AC_WPREV = 10  # duration of the previous window
+AC_WCOUNT = 11
+AC_NELASTIC_TC = 12  # collisions made elastic by the TC model
+AC_NSTALE = 13  # invalidated pair events popped from the heap
+AC_SIZE = 14
+
+STATUS_OK = 0
+STATUS_COLLAPSE = 1
+
+INF = np.inf
+
+
+@njit(cache=True)
+def heap_up(heap, hpos, hk, k):
+    """Sift up; the keys hk are stored by heap position (contiguous reads)."""
+    i = heap[k]
+    ti = hk[k]
+    while k > 0:
+        pk = (k - 1) >> 1
+        if hk[pk] <= ti:
+            break
+        p = heap[pk]
+        heap[k] = p
+        hk[k] = hk[pk]
+        hpos[p] = k
+        k = pk
+    heap[k] = i
+    hk[k] = ti
+    hpos[i] = k
+
+
+@njit(cache=True)
+def heap_down(heap, hpos, hk, k, n):
+    i = heap[k]
+    ti = hk[k]
+    while True:
+        c = 2 * k + 1
+        if c >= n:
+            break
+        if c + 1 < n and hk[c + 1] < hk[c]:
+            c += 1
+        if hk[c] >= ti:
+            break
+        q = heap[c]
+        heap[k] = q
+        hk[k] = hk[c]
+        hpos[q] = k
+        k = c
+    heap[k] = i
+    hk[k] = ti
+    hpos[i] = k
+
+
+@njit(cache=True)
+def heap_update(heap, hpos, hk, evt, i, n):
+    k = hpos[i]
+    hk[k] = evt[i]
+    heap_up(heap, hpos, hk, k)
+    heap_down(heap, hpos, hk, hpos[i], n)
+
+
+@njit(cache=True)
+def heap_build(heap, hpos, hk, evt, n):
+    for k in range(n):
+        heap[k] = k
+        hpos[k] = k
+        hk[k] = evt[k]
+    for k in range(n // 2 - 1, -1, -1):
+        heap_down(heap, hpos, hk, k, n)
+
+
+@njit(cache=True)
+def advance(i, t, P, d, g, vd):
+    """Move particle i along its (parabolic if g > 0) flight to time t."""
+    dt = t - P[i, 6]
+    if dt != 0.0:
+        for k in range(d):
+            P[i, k] += P[i, 3 + k] * dt
+        if g != 0.0:
+            P[i, vd] -= 0.5 * g * dt * dt
+            P[i, 3 + vd] -= g * dt
+        P[i, 6] = t
+
+
+@njit(cache=True)
+def first_up_crossing(h, vz, g):
+    """Smallest t >= 0 with h + vz t - g t^2/2 = 0 crossing upward (h > 0 the gap); inf if none."""
+    if g == 0.0:
+        if vz > 0.0:
+            return max(h, 0.0) / vz
+        return INF
+    if vz <= 0.0:
+        return INF
+    disc = vz * vz - 2.0 * g * h
+    if disc < 0.0:
+        return INF
+    if h <= 0.0:
+        return 0.0
+    return 2.0 * h / (vz + np.sqrt(disc))
+
+
+@njit(cache=True)
+def first_down_crossing(h, vz, g):
+    """Smallest t >= 0 at which a point h above a level (h >= 0) reaches it moving down."""
+    if g == 0.0:
+        if vz < 0.0:
+            return max(h, 0.0) / (-vz)
+        return INF
+    hh = max(h, 0.0)
+    disc = vz * vz + 2.0 * g * hh
+    sq = np.sqrt(disc)
+    if vz < 0.0:
+        if h <= 0.0:
+            return 0.0
+        return 2.0 * hh / (sq - vz)  # no cancellation for vz < 0
+    return (vz + sq) / g
+
+
+@njit(cache=True)
+def sine_floor_time(t0, z, vz, g, amp, omega, rad):
+    """First time >= t0 at which the particle (at z, vz at t0) touches the wall A sin(omega t).
+
+    Bracketed search: the gap h(t) = z(t) - rad - A sin(omega t) is sampled on steps much
+    shorter than the wall period and the free-flight scale, and the first sign change is
+    refined by bisection to round-off.  The particle is above the wall's top A while
+    h_top(t) = z(t) - rad - A > 0, which bounds the search from below.
+    """
+    # Skip ahead while the particle is certainly above the highest wall position.
+    htop = z - rad - amp
+    t_start = t0 if htop <= 0.0 else t0 + first_down_crossing(htop, vz, g)
+    if t_start == INF:
+        return INF
+    period = 2.0 * np.pi / omega
+    step = period / 64.0
+    ta = t0 if t_start <= t0 else t_start
+    dta = ta - t0
+    ha = z + vz * dta - 0.5 * g * dta * dta - rad - amp * np.sin(omega * ta)
+    if ha <= 0.0:
+        # Overlapping by round-off: collide now if approaching the wall.
+        vrel = vz - g * dta - amp * omega * np.cos(omega * ta)
+        if vrel < 0.0:
+            return ta
+    for _ in range(100000):
+        tb = ta + step
+        dtb = tb - t0
+        hb = z + vz * dtb - 0.5 * g * dtb * dtb - rad - amp * np.sin(omega * tb)
+        if hb <= 0.0 and ha > 0.0:
+            lo = ta
+            hi = tb
+            for _ in range(200):
+                mid = 0.5 * (lo + hi)
+                if mid == lo or mid == hi:
+                    break
+                dtm = mid - t0
+                hm = z + vz * dtm - 0.5 * g * dtm * dtm - rad - amp * np.sin(omega * mid)
+                if hm > 0.0:
+                    lo = mid
+                else:
+                    hi = mid
+            return hi
+        ta = tb
+        ha = hb
+    return INF
+
+
+@njit(cache=True)
+def _nbr(c, off, n, periodic, length):
+    """Neighbour cell index along one axis and the periodic image shift (-1: none)."""
+    c += off
+    if c < 0:
+        if periodic == 0:
+            return -1, 0.0
+        return c + n, -length
+    if c >= n:
+        if periodic == 0:
+            return -1, 0.0
+        return c - n, length
+    return c, 0.0
+
+
+@njit(cache=True)
+def predict(i, t, P, cnt, evt, evtype, evp, evpc, ct, cp, cpc, cellc, head, nxt,
+            L, w, nc, per, fp, ip, only_dim, only_off):
+    """Schedule the earliest event of particle i (which is at time t)."""
+    d = ip[IP_D]
+    vd = d - 1
+    g = fp[FP_G]
+    best = INF
+    btype = EV_NONE
+    bp = -1
+    bpc = 0
+    rad = 0.5 * P[i, 7]
+    # Cell crossings.
+    for k in range(d):
+        c = cellc[i, k]
+        lo = c * w[k]
+        hi = (c + 1) * w[k]
+        if per[k] == 0:
+            if c == 0:
+                lo = -INF
+            if c == nc[k] - 1:
+                hi = INF
+        gk = g if k == vd else 0.0
+        tc = INF
+        dirn = 0
+        if hi < INF:
+            tu = first_up_crossing(hi - P[i, k], P[i, 3 + k], gk)
+            if tu < tc:
+                tc = tu
+                dirn = 1
+        if lo > -INF:
+            tdn = first_down_crossing(P[i, k] - lo, P[i, 3 + k], gk)
+            if tdn < tc:
+                tc = tdn
+                dirn = 0
+        if tc < best:
+            best = tc
+            btype = EV_CELL
+            bp = 2 * k + dirn
+    # Lateral hard walls.
+    for k in range(vd):
+        if per[k] == 0:
+            if P[i, 3 + k] < 0.0:
+                tw = max(P[i, k] - rad, 0.0) / (-P[i, 3 + k])
+                if tw < best:
+                    best = tw
+                    btype = EV_SIDE
+                    bp = 2 * k
+            elif P[i, 3 + k] > 0.0:
+                tw = max(L[k] - rad - P[i, k], 0.0) / P[i, 3 + k]
+                if tw < best:
+                    best = tw
+                    btype = EV_SIDE
+                    bp = 2 * k + 1
+    if per[vd] == 0:
+        fl = ip[IP_FLOOR]
+        if fl == FLOOR_SINE:
+            tw = sine_floor_time(t, P[i, vd], P[i, 3 + vd], g, fp[FP_AMP], fp[FP_OMEGA], rad) - t
+            if tw < best:
+                best = tw
+                btype = EV_FLOOR
+        elif fl != FLOOR_NONE:
+            tw = first_down_crossing(P[i, vd] - rad, P[i, 3 + vd], g)
+            if tw < best:
+                best = tw
+                btype = EV_FLOOR
+        if ip[IP_LID] != 0:
+            tw = first_up_crossing(fp[FP_LID] - rad - P[i, vd], P[i, 3 + vd], g)
+            if tw < best:
+                best = tw
+                btype = EV_LID
+    if ip[IP_WALL] != 0:
+        # Zero-thickness wall x = xw for z >= hw (2D, free flight).
+        xw = fp[FP_WALLX]
+        hw = fp[FP_WALLH]
+        x = P[i, 0]
+        z = P[i, 1]
+        vx = P[i, 3]
+        vz = P[i, 4]
+        side = 1.0 if x < xw else -1.0
+        gap = side * (xw - x) - rad  # distance of the surface to the wall plane
+        vn = side * vx  # velocity towards the wall plane
+        if vn > 0.0:
+            if gap >= 0.0:
+                tw = gap / vn
+                if z + vz * tw >= hw and tw < best:
+                    best = tw
+                    btype = EV_WFACE
+            elif z >= hw and gap > -rad and 0.0 < best:
+                best = 0.0
+                btype = EV_WFACE
+        dx = x - xw
+        dz = z - hw
+        b = dx * vx + dz * vz
+        if b < 0.0:
+            cc = dx * dx + dz * dz - rad * rad
+            if cc <= 0.0:
+                tw = 0.0
+            else:
+                vv = vx * vx + vz * vz
+                disc = b * b - vv * cc
+                tw = cc / (-b + np.sqrt(disc)) if disc >= 0.0 else INF
+            if tw < best and z + vz * tw < hw:
+                best = tw
+                btype = EV_WTIP
+    # Pair collisions.  A full scan covers the 3^d neighbouring cells.  After a cell
+    # crossing (only_dim >= 0) the stored best pair prediction is still exact if its
+    # partner is unchanged (particles that changed since hold their own, earlier events),
+    # so only the new layer of cells (offset only_off along only_dim) is scanned.
+    restrict = False
+    if only_dim >= 0:
+        q = cp[i]
+        if q < 0 or cnt[q] == cpc[i]:
+            restrict = True
+    if restrict:
+        pbest = ct[i] - t
+        pp = cp[i]
+        ppc = cpc[i]
+    else:
+        pbest = INF
+        pp = -1
+        ppc = 0
+    lo0, hi0, lo1, hi1 = -1, 2, -1, 2
+    lo2, hi2 = (-1, 2) if d == 3 else (0, 1)
+    if restrict:
+        if only_dim == 0:
+            lo0, hi0 = only_off, only_off + 1
+        elif only_dim == 1:
+            lo1, hi1 = only_off, only_off + 1
+        else:
+            lo2, hi2 = only_off, only_off + 1
+    ri0 = P[i, 0]
+    ri1 = P[i, 1]
+    ri2 = P[i, 2] if d == 3 else 0.0
+    vi0 = P[i, 3]
+    vi1 = P[i, 4]
+    vi2 = P[i, 5] if d == 3 else 0.0
+    si = P[i, 7]
+    for o2 in range(lo2, hi2):
+        if d == 3:
+            c2, s2 = _nbr(cellc[i, 2], o2, nc[2], per[2], L[2])
+            if c2 < 0:
+                continue
+        else:
+            c2 = 0
+            s2 = 0.0
+        for o1 in range(lo1, hi1):
+            c1, s1 = _nbr(cellc[i, 1], o1, nc[1], per[1], L[1])
+            if c1 < 0:
+                continue
+            base = nc[0] * (c1 + nc[1] * c2)
+            for o0 in range(lo0, hi0):
+                c0, s0 = _nbr(cellc[i, 0], o0, nc[0], per[0], L[0])
+                if c0 < 0:
+                    continue
+                j = head[c0 + base]
+                while j >= 0:
+                    if j != i:
+                        dtj = t - P[j, 6]
+                        # Relative motion is free even under gravity; j at time t:
+                        dx0 = ri0 - (P[j, 0] + P[j, 3] * dtj + s0)
+                        dv0 = vi0 - P[j, 3]
+                        dx1 = ri1 - (P[j, 1] + P[j, 4] * dtj + s1)
+                        dv1 = vi1 - P[j, 4]
+                        if d == 3:
+                            dx2 = ri2 - (P[j, 2] + P[j, 5] * dtj + s2)
+                            dv2 = vi2 - P[j, 5]
+                        else:
+                            dx2 = 0.0
+                            dv2 = 0.0
+                        if g != 0.0:
+                            # z_j - g dt^2/2 and v_zj - g dt (i is already at t).
+                            if vd == 1:
+                                dx1 += 0.5 * g * dtj * dtj
+                                dv1 += g * dtj
+                            else:
+                                dx2 += 0.5 * g * dtj * dtj
+                                dv2 += g * dtj
+                        b = dx0 * dv0 + dx1 * dv1 + dx2 * dv2
+                        if b < 0.0:
+                            sij = 0.5 * (si + P[j, 7])
+                            cc = dx0 * dx0 + dx1 * dx1 + dx2 * dx2 - sij * sij
+                            if cc <= 0.0:
+                                tij = 0.0  # overlapping by round-off and approaching
+                            else:
+                                vv = dv0 * dv0 + dv1 * dv1 + dv2 * dv2
+                                disc = b * b - vv * cc
+                                # Cheap reject: no real root, or later than the best.
+                                if disc < 0.0:
+                                    tij = INF
+                                else:
+                                    tij = cc / (-b + np.sqrt(disc))
+                            if tij < pbest:
+                                pbest = tij
+                                pp = j
+                                ppc = cnt[j]
+                    j = nxt[j]
+    ct[i] = t + pbest
+    cp[i] = pp
+    cpc[i] = ppc
+    if pbest < best:
+        best = pbest
+        btype = EV_PAIR
+        bp = pp
+        bpc = ppc
+    evt[i] = t + best
+    evtype[i] = btype
+    evp[i] = bp
+    evpc[i] = bpc
+
+
+@njit(cache=True)
+def cell_insert(i, lin, head, nxt, prv, cell):
+    cell[i] = lin
+    prv[i] = -1
+    h = head[lin]
+    nxt[i] = h
+    if h >= 0:
+        prv[h] = i
+    head[lin] = i
+
+
+@njit(cache=True)
+def cell_remove(i, head, nxt, prv, cell):
+    p = prv[i]
+    q = nxt[i]
+    if p >= 0:
+        nxt[p] = q
+    else:
+        head[cell[i]] = q
+    if q >= 0:
+        prv[q] = p
+
+
+@njit(cache=True)
+def build_cells(r, cellc, cell, head, nxt, prv, w, nc):
+    n, d = r.shape
+    head[:] = -1
+    for i in range(n):
+        lin = 0
+        stride = 1
+        for k in range(d):
+            c = int(np.floor(r[i, k] / w[k]))
+            c = min(max(c, 0), nc[k] - 1)
+            cellc[i, k] = c
+            lin += c * stride
+            stride *= nc[k]
+        cell_insert(i, lin, head, nxt, prv, cell)
+
+
+@njit(cache=True)
+def kinetic_energy(v, m):
+    e = 0.0
+    for i in range(v.shape[0]):
+        s = 0.0
+        for k in range(v.shape[1]):
+            s += v[i, k] * v[i, k]
+        e += 0.5 * m[i] * s
+    return e
+
+
+@njit(cache=True)
+def init_events(P, cnt, evt, evtype, evp, evpc, ct, cp, cpc, cellc, head, nxt,
+                heap, hpos, hk, L, w, nc, per, fp, ip, acc):
+    """Bring every particle to the current time and schedule all events (start or restart)."""
+    n = P.shape[0]
+    t = acc[AC_T]
+    for i in range(n):
+        advance(i, t, P, ip[IP_D], fp[FP_G], ip[IP_D] - 1)
+    for i in range(n):
+        predict(i, t, P, cnt, evt, evtype, evp, evpc, ct, cp, cpc, cellc, head,
+                nxt, L, w, nc, per, fp, ip, -1, 0)
+    heap_build(heap, hpos, hk, evt, n)
+
+
+@njit(cache=True)
+def run_kernel(P, img, m, sp, alpha, cnt, tlast, evt, evtype, evp, evpc,
+               ct, cp, cpc, heap, hpos, hk, cellc, cell, head, nxt, prv, L, w, nc, per, fp, ip,
+               acc,
+               hist_coll, hist_diss, stop_pair, t_stop):
+    """Process events until ``acc[AC_NPAIR] >= stop_pair`` or the next event is after t_stop.
+
+    ``P`` packs each particle in one row (x, y, z | vx, vy, vz | own time | diameter;
+    unused z columns in 2D) so that a neighbour costs one cache line.  Returns a status
+    code (STATUS_OK or STATUS_COLLAPSE).
+    """
+    n = P.shape[0]
+    d = ip[IP_D]
+    vd = d - 1
+    g = fp[FP_G]
+    nu0c = fp[FP_NU0C]
+    window = ip[IP_WINDOW]
+    nhist = ip[IP_NHIST]
+    histdz = fp[FP_HISTDZ]
+    tc_on = ip[IP_TC] != 0
+    tcm = fp[FP_TC]
+    # Degrees of freedom for the HCS scaled time; momentum is conserved there (zero total).
+    ndof = d * n
+    while acc[AC_NPAIR] < stop_pair:
+        i = heap[0]
+        tev = evt[i]
+        if tev > t_stop or tev == INF:
+            break
+        tnow = acc[AC_T]
+        if nu0c != 0.0:
+            tkin = 2.0 * acc[AC_EKIN] / ndof
+            acc[AC_S] += nu0c * np.sqrt(max(tkin, 0.0)) * (tev - tnow)
+        acc[AC_T] = tev
+        acc[AC_NEV] += 1.0
+        et = evtype[i]
+        if et == EV_PAIR:
+            j = evp[i]
+            if cnt[j] != evpc[i]:
+                advance(i, tev, P, d, g, vd)
+                predict(i, tev, P, cnt, evt, evtype, evp, evpc, ct, cp, cpc, cellc,
+                        head, nxt, L, w, nc, per, fp, ip, -1, 0)
+                heap_update(heap, hpos, hk, evt, i, n)
+                acc[AC_NEV] -= 1.0  # stale events are not events
+                acc[AC_NSTALE] += 1.0
+                continue
+            advance(i, tev, P, d, g, vd)
+            advance(j, tev, P, d, g, vd)
+            dr2 = 0.0
+            gn = 0.0
+            nx0 = 0.0
+            nx1 = 0.0
+            nx2 = 0.0
+            for k in range(d):
+                dx = P[i, k] - P[j, k]
+                if per[k] != 0:
+                    dx -= L[k] * np.rint(dx / L[k])
+                if k == 0:
+                    nx0 = dx
+                elif k == 1:
+                    nx1 = dx
+                else:
+                    nx2 = dx
+                dr2 += dx * dx
+            inv = 1.0 / np.sqrt(dr2)
+            nx0 *= inv
+            nx1 *= inv
+            nx2 *= inv
+            gn = (P[i, 3] - P[j, 3]) * nx0 + (P[i, 4] - P[j, 4]) * nx1
+            if d == 3:
+                gn += (P[i, 5] - P[j, 5]) * nx2
+            a = alpha[sp[i], sp[j]]
+            if tc_on and (tev - tlast[i] < tcm or tev - tlast[j] < tcm):
+                a = 1.0
+                acc[AC_NELASTIC_TC] += 1.0
+            mi = m[i]
+            mj = m[j]
+            mu = mi * mj / (mi + mj)
+            if gn < 0.0:
+                imp = (1.0 + a) * mu * gn  # impulse magnitude along n (negative)
+                ci = imp / mi
+                cj = imp / mj
+                P[i, 3] -= ci * nx0
+                P[i, 4] -= ci * nx1
+                P[j, 3] += cj * nx0
+                P[j, 4] += cj * nx1
+                if d == 3:
+                    P[i, 5] -= ci * nx2
+                    P[j, 5] += cj * nx2
+                de = 0.5 * mu * (1.0 - a * a) * gn * gn
+                acc[AC_EDISS] += de
+                acc[AC_EKIN] -= de
+                if nhist > 0:
+                    zc = 0.5 * (P[i, vd] + P[j, vd])
+                    b = int(zc / histdz)
+                    if 0 <= b < nhist:
+                        hist_coll[b] += 1.0
+                        hist_diss[b] += de
+            cnt[i] += 1
+            cnt[j] += 1
+            tlast[i] = tev
+            tlast[j] = tev
+            acc[AC_NPAIR] += 1.0
+            predict(i, tev, P, cnt, evt, evtype, evp, evpc, ct, cp, cpc, cellc,
+                    head, nxt, L, w, nc, per, fp, ip, -1, 0)
+            heap_update(heap, hpos, hk, evt, i, n)
+            predict(j, tev, P, cnt, evt, evtype, evp, evpc, ct, cp, cpc, cellc,
+                    head, nxt, L, w, nc, per, fp, ip, -1, 0)
+            heap_update(heap, hpos, hk, evt, j, n)
+        elif et == EV_CELL:
+            advance(i, tev, P, d, g, vd)
+            k = evp[i] >> 1
+            up = evp[i] & 1
+            c = cellc[i, k]
+            if up == 1:
+                c += 1
+                if c >= nc[k]:
+                    c = 0
+                    P[i, k] -= L[k]
+                    img[i, k] += 1.0
+            else:
+                c -= 1
+                if c < 0:
+                    c = nc[k] - 1
+                    P[i, k] += L[k]
+                    img[i, k] -= 1.0
+            cellc[i, k] = c
+            lin = 0
+            stride = 1
+            for kk in range(d):
+                lin += cellc[i, kk] * stride
+                stride *= nc[kk]
+            cell_remove(i, head, nxt, prv, cell)
+            cell_insert(i, lin, head, nxt, prv, cell)
+            acc[AC_NCELL] += 1.0
+            predict(i, tev, P, cnt, evt, evtype, evp, evpc, ct, cp, cpc, cellc,
+                    head, nxt, L, w, nc, per, fp, ip, k, 1 if up == 1 else -1)
+            heap_update(heap, hpos, hk, evt, i, n)
+        elif et == EV_NONE:
+            break
+        else:
+            advance(i, tev, P, d, g, vd)
+            e0 = 0.0
+            for k in range(d):
+                e0 += P[i, 3 + k] * P[i, 3 + k]
+            if et == EV_FLOOR:
+                fl = ip[IP_FLOOR]
+                if fl == FLOOR_SAWTOOTH:
+                    P[i, 3 + vd] = 2.0 * fp[FP_VB] - P[i, 3 + vd]
+                elif fl == FLOOR_SINE:
+                    vw = fp[FP_AMP] * fp[FP_OMEGA] * np.cos(fp[FP_OMEGA] * tev)
+                    P[i, 3 + vd] = 2.0 * vw - P[i, 3 + vd]
+                else:
+                    P[i, 3 + vd] = -P[i, 3 + vd]
+            elif et == EV_LID:
+                if ip[IP_LID] == 2:
+                    P[i, 3 + vd] = -2.0 * fp[FP_VBTOP] - P[i, 3 + vd]
+                else:
+                    P[i, 3 + vd] = -P[i, 3 + vd]
+            elif et == EV_SIDE:
+                k = evp[i] >> 1
+                P[i, 3 + k] = -P[i, 3 + k]
+            elif et == EV_WFACE:
+                P[i, 3] = -P[i, 3]
+            elif et == EV_WTIP:
+                dx = P[i, 0] - fp[FP_WALLX]
+                dz = P[i, 1] - fp[FP_WALLH]
+                inv = 1.0 / np.sqrt(dx * dx + dz * dz)
+                dx *= inv
+                dz *= inv
+                vn = P[i, 3] * dx + P[i, 4] * dz
+                if vn < 0.0:
+                    P[i, 3] -= 2.0 * vn * dx
+                    P[i, 4] -= 2.0 * vn * dz
+            e1 = 0.0
+            for k in range(d):
+                e1 += P[i, 3 + k] * P[i, 3 + k]
+            de = 0.5 * m[i] * (e1 - e0)
+            acc[AC_EINJ] += de
+            acc[AC_EKIN] += de
+            cnt[i] += 1
+            acc[AC_NWALL] += 1.0
+            predict(i, tev, P, cnt, evt, evtype, evp, evpc, ct, cp, cpc, cellc,
+                    head, nxt, L, w, nc, per, fp, ip, -1, 0)
+            heap_update(heap, hpos, hk, evt, i, n)
+        # Inelastic-collapse detector: the duration of successive windows of events
+        # shrinks geometrically when a cluster collapses.
+        acc[AC_WCOUNT] += 1.0
+        if acc[AC_WCOUNT] >= window:
+            dur = tev - acc[AC_WSTART]
+            prev = acc[AC_WPREV]
+            acc[AC_WCOUNT] = 0.0
+            acc[AC_WSTART] = tev
+            acc[AC_WPREV] = dur
+            if prev > 0.0 and dur < fp[FP_COLLAPSE] * prev:
+                return STATUS_COLLAPSE
+            if dur <= 1e-14 * abs(tev) and prev > 0.0:
+                return STATUS_COLLAPSE
+    return STATUS_OK
+
+
+@njit(cache=True)
+def positions_at(t, r, v, tp, g, vd):
+    """Positions and velocities of all particles at time t (the state is not modified)."""
+    n, d = r.shape
+    ro = np.empty((n, d))
+    vo = np.empty((n, d))
+    for i in range(n):
+        dt = t - tp[i]
+        for k in range(d):
+            ro[i, k] = r[i, k] + v[i, k] * dt
+            vo[i, k] = v[i, k]
+        if g != 0.0:
+            ro[i, vd] -= 0.5 * g * dt * dt
+            vo[i, vd] -= g * dt
+    return ro, vo
+
+
+@njit(cache=True)
+def min_pair_gap(r, sig, L, per):
+    """Smallest (distance - contact distance) over all pairs, minimum image in periodic dims.
+
+    O(N^2): meant for tests and checks after runs.
+    """
+    n, d = r.shape
+    best = INF
+    bi = -1
+    bj = -1
+    for i in range(n):
+        for j in range(i + 1, n):
+            s = 0.0
+            for k in range(d):
+                dx = r[i, k] - r[j, k]
+                if per[k] != 0:
+                    dx -= L[k] * np.rint(dx / L[k])
+                s += dx * dx
+            gap = np.sqrt(s) - 0.5 * (sig[i] + sig[j])
+            if gap < best:
+                best = gap
+                bi = i
+                bj = j
+    return best, bi, bj
+
+
+@njit(cache=True)
+def min_pair_gap_cells(r, sig, L, per, cellc, head, nxt, nc):
+    """As :func:`min_pair_gap` but over neighbouring cells only: O(N).
+
+    Valid when every particle lies in its cell (true at the state's time: a particle
+    cannot leave its cell without a processed crossing event) and the cell width is at
+    least the largest diameter.
+    """
+    n, d = r.shape
+    best = INF
+    bi = -1
+    bj = -1
+    for i in range(n):
+        lo2, hi2 = (-1, 2) if d == 3 else (0, 1)
+        for o2 in range(lo2, hi2):
+            if d == 3:
+                c2, _s2 = _nbr(cellc[i, 2], o2, nc[2], per[2], L[2])
+                if c2 < 0:
+                    continue
+            else:
+                c2 = 0
+            for o1 in range(-1, 2):
+                c1, _s1 = _nbr(cellc[i, 1], o1, nc[1], per[1], L[1])
+                if c1 < 0:
+                    continue
+                for o0 in range(-1, 2):
+                    c0, _s0 = _nbr(cellc[i, 0], o0, nc[0], per[0], L[0])
+                    if c0 < 0:
+                        continue
+                    j = head[c0 + nc[0] * (c1 + nc[1] * c2)]
+                    while j >= 0:
+                        if j > i:
+                            s = 0.0
+                            for k in range(d):
+                                dx = r[i, k] - r[j, k]
+                                if per[k] != 0:
+                                    dx -= L[k] * np.rint(dx / L[k])
+                                s += dx * dx
+                            gap = np.sqrt(s) - 0.5 * (sig[i] + sig[j])
+                            if gap < best:
+                                best = gap
+                                bi = i
+                                bj = j
+                        j = nxt[j]
+    return best, bi, bj

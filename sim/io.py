@@ -1,0 +1,114 @@
+"""HDF5 output and checkpoint/resume (atomic: written to a temporary file, then renamed).
+
+Files record every parameter (JSON attribute ``params``), the seed, the package version
+and the units (attribute ``units``).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import h5py
+import numpy as np
+
+from sim.state import SimState
+
+UNITS = "m = sigma = 1 (scene units), k_B = 1: T = m <c^2>/d; time in the same units"
+
+
+def package_version() -> str:
+    try:
+        from importlib.metadata import version
+
+        return version("chapman")
+    except Exception:  # not installed: fall back to the source tree's declared version
+        return "0.1.0+src"
+
+
+def _atomic_h5(path: str | os.PathLike[str], fill: Any) -> None:
+    target = Path(path)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
+    os.close(fd)
+    try:
+        with h5py.File(tmp, "w") as f:
+            fill(f)
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; give the usual permissions
+        os.replace(tmp, target)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def _meta(f: h5py.File, params: dict[str, Any]) -> None:
+    f.attrs["params"] = json.dumps(params, sort_keys=True, default=float)
+    f.attrs["seed"] = int(params.get("seed", -1))
+    f.attrs["version"] = package_version()
+    f.attrs["units"] = UNITS
+
+
+def save_checkpoint(st: SimState, path: str | os.PathLike[str],
+                    extra: dict[str, Any] | None = None) -> None:
+    """Write the complete state (every array, bit-exact) to ``path`` atomically.
+
+    ``extra`` holds arrays of the measurement so far (read back with :func:`load_extra`).
+    """
+
+    def fill(f: h5py.File) -> None:
+        _meta(f, st.params)
+        f.attrs["kind"] = "sim-checkpoint"
+        g = f.create_group("state")
+        for name in SimState.ARRAYS:
+            g.create_dataset(name, data=getattr(st, name))
+        e = f.create_group("extra")
+        for k, val in (extra or {}).items():
+            e.create_dataset(k, data=np.asarray(val))
+
+    _atomic_h5(path, fill)
+
+
+def load_checkpoint(path: str | os.PathLike[str]) -> SimState:
+    """Read a state written by :func:`save_checkpoint`."""
+    with h5py.File(path, "r") as f:
+        if f.attrs.get("kind") != "sim-checkpoint":
+            raise ValueError(f"{path} is not a sim checkpoint")
+        params = json.loads(f.attrs["params"])
+        arrays = {name: np.ascontiguousarray(f["state"][name][()]) for name in SimState.ARRAYS}
+    return SimState(params=params, **arrays)
+
+
+def write_results(path: str | os.PathLike[str], params: dict[str, Any],
+                  datasets: dict[str, Any], headline: dict[str, Any] | None = None) -> None:
+    """Write result arrays (group ``results``) with parameters and headline numbers."""
+
+    def fill(f: h5py.File) -> None:
+        _meta(f, params)
+        f.attrs["kind"] = "sim-results"
+        if headline is not None:
+            f.attrs["headline"] = json.dumps(headline, sort_keys=True, default=float)
+        g = f.create_group("results")
+        for k, val in datasets.items():
+            g.create_dataset(k, data=np.asarray(val))
+
+    _atomic_h5(path, fill)
+
+
+def read_results(path: str | os.PathLike[str]) -> tuple[dict, dict, dict[str, np.ndarray]]:
+    """(params, headline, datasets) of a results file."""
+    with h5py.File(path, "r") as f:
+        params = json.loads(f.attrs["params"])
+        headline = json.loads(f.attrs.get("headline", "{}"))
+        data = {k: f["results"][k][()] for k in f["results"]}
+    return params, headline, data
+
+
+def load_extra(path: str | os.PathLike[str]) -> dict[str, np.ndarray]:
+    """The ``extra`` arrays stored with a checkpoint."""
+    with h5py.File(path, "r") as f:
+        return {k: f["extra"][k][()] for k in f.get("extra", {})}

@@ -1,0 +1,309 @@
+"""``chapman scene``: the steady scenes of seeds 000 (open column) and 002 (Maxwell demon).
+
+Units: k_B = 1 (T is an energy; the papers' k_B = 1/2 doubles their temperatures), m, g,
+sigma given as options (default 1), so lengths are in sigma and T in m g sigma.  Each
+subcommand prints one JSON object with ``--json`` (keys in its ``--help``); errors print one
+line ``error: ...`` and exit 2 (through the main CLI, or ``python -m solvers.cli``).
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import sys
+import warnings
+
+import click
+import numpy as np
+
+from solvers import compartments as dm
+from solvers import open_column as oc
+
+_COMMON = [
+    click.option("--d", "d", type=int, default=2, show_default=True, help="dimension (2, 3)"),
+    click.option("--alpha", type=float, default=0.95, show_default=True,
+                 help="normal restitution, in (0, 1)"),
+    click.option("--order", type=int, default=1, show_default=True,
+                 help="Sonine order N of the coefficients (the papers use 1)"),
+    click.option("--weight", type=click.Choice(["maxwell", "hcs"]), default="maxwell",
+                 show_default=True, help="Sonine family"),
+]
+
+
+def _common(f):
+    for opt in reversed(_COMMON):
+        f = opt(f)
+    return f
+
+
+@click.group(name="scene")
+def scene() -> None:
+    """Steady hydrodynamic scenes (seed 000 open column, seed 002 Maxwell demon)."""
+
+
+def _theory(d: int, alpha: float, order: int, weight: str):
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        th = oc.column_theory(d, alpha, order, weight)
+    notes = [str(w.message) for w in caught]
+    for msg in notes:
+        click.echo(f"warning: {msg}", err=True)
+    return th, notes
+
+
+def _coeff_json(th) -> dict:
+    tr = th.transport
+    return {"coefficients": {k: getattr(tr, k) for k in ("zeta", "kappa", "mu", "eta", "a2")},
+            "coefficients_converged": tr.converged, "coefficients_reasons": list(tr.reasons),
+            "coefficient_source": tr.source}
+
+
+OPEN_KEYS = """JSON keys: d, alpha, order, weight, coefficients{zeta,kappa,mu,eta,a2} (reduced,
+BDKS), coefficients_converged, coefficients_reasons, coefficient_source, warnings, nu, a, b,
+xi0 (floor), n_x, A, B (k_B = 1 units, sqrt(T)), xi_T, T_min, z_T_min, xi_density_max
+(eq. 36, B neglected), xi_density_max_exact (B kept), z_density_max, density_max_visible
+(xi_density_max < xi0), n_above_density_max (per unit floor area), kn_max, xi_knudsen,
+z_knudsen (above it Kn > kn_max: collisionless layer), dissipated_power and kinetic_energy
+(per unit floor area), F_exact, F_approx, F_small_xi0, F_kumaran (2D), F_inf (eq. 51
+coefficient of xi0^(1/2)), and with --bvp: bvp_nodes, bvp_height, bvp_max_rel_diff_T,
+bvp_max_rel_diff_n."""
+
+
+@scene.command("open-column", epilog=OPEN_KEYS)
+@_common
+@click.option("--nx", "n_x", type=float, default=6.0, show_default=True,
+              help="particles per unit floor length/area, > 0")
+@click.option("--xi-t", "xi_t", type=float, default=0.21, show_default=True,
+              help="xi of the temperature minimum (paper's MD value)")
+@click.option("--t-min", "t_min", type=float, default=81.3, show_default=True,
+              help="temperature at the minimum, k_B = 1 (paper's 162.6 with k_B = 1/2)")
+@click.option("--A", "A", type=float, default=None, help="give A, B instead of the minimum")
+@click.option("--B", "B", type=float, default=None)
+@click.option("--m", type=float, default=1.0, show_default=True)
+@click.option("--g", type=float, default=1.0, show_default=True)
+@click.option("--sigma", type=float, default=1.0, show_default=True)
+@click.option("--points", type=int, default=500, show_default=True)
+@click.option("--kn-max", type=float, default=oc.KN_MAX, show_default=True,
+              help="Knudsen number beyond which the profile is not hydrodynamic")
+@click.option("--bvp/--no-bvp", default=False, help="also solve the BVP in z and compare")
+@click.option("--rtol", type=float, default=1e-8, show_default=True, help="BVP tolerance")
+@click.option("--plot", type=click.Path(dir_okay=False), default=None, help="FILE.png")
+@click.option("--csv", "csv_path", type=click.Path(dir_okay=False), default=None)
+@click.option("--json", "as_json", is_flag=True, help="print one JSON object")
+def open_column_cmd(d, alpha, order, weight, n_x, xi_t, t_min, A, B, m, g, sigma, points,
+                    kn_max, bvp, rtol, plot, csv_path, as_json) -> None:
+    """Open vibrated column (Brey, Ruiz-Montero & Moreno, PRE 63, 061305, 2001)."""
+    th, notes = _theory(d, alpha, order, weight)
+    xi0 = th.xi_floor(n_x, sigma)
+    if (A is None) != (B is None):
+        raise click.UsageError("give both --A and --B, or neither")
+    if A is None:
+        A, B = oc.constants_from_minimum(th, xi_t, t_min)
+    pr = oc.column_profile(th, A, B, xi0, m, g, sigma, n_points=points)
+    out = {"d": d, "alpha": alpha, "order": order, "weight": weight, **_coeff_json(th),
+           "warnings": notes, "nu": th.nu, "a": th.a, "b": th.b, "xi0": xi0, "n_x": n_x,
+           "A": A, "B": B}
+    if B > 0:
+        xT, Tm = oc.temperature_minimum(th, A, B)
+        out.update(xi_T=xT, T_min=Tm, z_T_min=_z_of(th, A, B, xT, xi0, m, g))
+    xm = oc.xi_density_max(th)
+    xm_exact = oc.xi_density_max_exact(th, A, B)
+    out.update(xi_density_max=xm, xi_density_max_exact=xm_exact,
+               density_max_visible=bool(xm < xi0),
+               z_density_max=_z_of(th, A, B, xm_exact, xi0, m, g) if xm_exact < xi0 else None,
+               n_above_density_max=oc.particles_above(th, xm, sigma))
+    xkn = oc.xi_knudsen(th, A, B, xi0, kn_max)
+    out.update(kn_max=kn_max, xi_knudsen=xkn, z_knudsen=_z_of(th, A, B, xkn, xi0, m, g))
+    if "xi_T" in out and out["xi_T"] < xkn:
+        msg = (f"the temperature minimum (xi_T = {out['xi_T']:.3g}) lies in the layer with "
+               f"Kn > {kn_max}: not hydrodynamic")
+        notes.append(msg)
+        click.echo(f"warning: {msg}", err=True)
+    out.update(dissipated_power=oc.dissipated_power(th, A, B, xi0, m, g, sigma),
+               kinetic_energy=oc.kinetic_energy(th, A, B, xi0, sigma),
+               F_exact=oc.F_exact(th, A, B, xi0), F_approx=oc.F_approx(th, xi0),
+               F_small_xi0=oc.F_small_xi0(th, xi0),
+               F_kumaran=oc.F_kumaran(alpha, n_x, sigma) if d == 2 else None,
+               F_inf=oc.F_large_xi0_coefficient(th))
+    if bvp:
+        try:
+            sol, L = oc.bvp_for_closed_form(th, A, B, xi0, xkn, m, g, sigma, rtol)
+        except oc.BVPError as err:
+            raise click.ClickException(str(err)) from err
+        xi = np.geomspace(xi0, xkn, 400)
+        z = oc.height(th, A, B, xi, xi0, m, g)
+        got = sol.at(z)
+        T_cf = oc.temperature(th, A, B, xi)
+        n_cf = m * g * xi / (th.C * sigma ** (d - 1) * th.sqrt_a) / T_cf
+        out.update(bvp_nodes=sol.nodes, bvp_height=L,
+                   bvp_max_rel_diff_T=float(np.max(np.abs(got["T"] / T_cf - 1))),
+                   bvp_max_rel_diff_n=float(np.max(np.abs(got["n"] / n_cf - 1))))
+    if csv_path:
+        with open(csv_path, "w", newline="") as fh:
+            w = csv.writer(fh)
+            w.writerow(["xi", "z", "T", "n", "p", "knudsen"])
+            w.writerows(zip(pr.xi, pr.z, pr.T, pr.n, pr.p, pr.knudsen, strict=True))
+    if plot:
+        _plot_column(th, pr, out, plot)
+    if as_json:
+        click.echo(json.dumps(out, default=_jsonable))
+    else:
+        for k in ("nu", "a", "b", "xi0", "A", "B", "xi_T", "T_min", "xi_density_max",
+                  "z_density_max", "xi_knudsen", "z_knudsen", "F_exact", "F_approx"):
+            if k in out and out[k] is not None:
+                click.echo(f"{k:>16s} = {out[k]:.6g}")
+
+
+def _z_of(th, A, B, xi, xi0, m, g) -> float:
+    return float(oc.height(th, A, B, np.array([xi]), xi0, m, g)[0])
+
+
+def _jsonable(x):
+    if isinstance(x, (np.floating, np.integer)):
+        return x.item()
+    if isinstance(x, np.bool_):
+        return bool(x)
+    raise TypeError(type(x))
+
+
+def _plot_column(th, pr, out, path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(1, 3, figsize=(13, 4))
+    ax[0].semilogx(pr.xi, pr.T)
+    ax[0].set_xlabel("xi (scaled mean free paths above z)")
+    ax[0].set_ylabel("T / (m g sigma)   [k_B = 1]")
+    ax[1].plot(pr.z, pr.T)
+    ax[1].set_xlabel("z / sigma")
+    ax[1].set_ylabel("T / (m g sigma)")
+    ax[2].plot(pr.z, pr.n)
+    ax[2].set_xlabel("z / sigma")
+    ax[2].set_ylabel("n sigma^d")
+    for a in ax[1:]:
+        a.axvline(out["z_knudsen"], color="r", ls=":", lw=0.8,
+                  label=f"Kn = {out['kn_max']} (above: collisionless)")
+        a.legend(fontsize=7)
+    ax[1].set_xlim(0, out["z_knudsen"] * 1.5)
+    ax[2].set_xlim(0, out["z_knudsen"] * 1.5)
+    fig.suptitle(f"open column d={th.d} alpha={th.alpha} N={th.transport.order} "
+                 f"xi0={out['xi0']:.3f} A={out['A']:.3g} B={out['B']:.3g}")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+DEMON_KEYS = """JSON keys: d, alpha, order, weight, coefficients{...}, coefficients_converged,
+coefficients_reasons, coefficient_source, warnings, xi0 (xi0 tanh xi0 = 1), A0 (eps^2 =
+A0 (xi_m - xi0)), xi_left_limit (xi_l as xi_m -> inf), xi_m, branch, xi_l, xi_r, eps,
+power_ratio (D_asym/D_sym at equal v_b and N; null below xi0), and with --n: n, S, L, v_b,
+T0 (wall temperature), pressure, dissipated_power (total, per unit depth in 2D)."""
+
+
+@scene.command("maxwell-demon", epilog=DEMON_KEYS)
+@_common
+@click.option("--xi-m", "xi_m", type=float, default=None,
+              help="state to report (default: from --n, --s; else 2.03, the paper's Fig. 4)")
+@click.option("--n", "n_total", type=float, default=None, help="particles in the whole box")
+@click.option("--s", "S", type=float, default=50.0, show_default=True,
+              help="width of one compartment / sigma")
+@click.option("--l", "L", type=float, default=140.0, show_default=True,
+              help="height of the box / sigma")
+@click.option("--v-b", "v_b", type=float, default=1.0, show_default=True,
+              help="sawtooth wall speed (velocity units of m, sigma, T)")
+@click.option("--points", type=int, default=1000, show_default=True,
+              help="points of the diagram (CSV, plot)")
+@click.option("--xi-max", type=float, default=4.0, show_default=True)
+@click.option("--plot", type=click.Path(dir_okay=False), default=None, help="FILE.png")
+@click.option("--csv", "csv_path", type=click.Path(dir_okay=False), default=None,
+              help="bifurcation diagram xi_m, eps")
+@click.option("--json", "as_json", is_flag=True, help="print one JSON object")
+def maxwell_demon_cmd(d, alpha, order, weight, xi_m, n_total, S, L, v_b, points, xi_max,
+                      plot, csv_path, as_json) -> None:
+    """Two-compartment Maxwell demon (Brey, Moreno, Garcia-Rojo, Ruiz-Montero, PRE 64, 011305)."""
+    th, notes = _theory(d, alpha, order, weight)
+    if not isinstance(points, int) or points < 2:
+        raise ValueError(f"points must be an integer >= 2, got {points!r}")
+    oc._positive(xi_max, "xi_max")
+    x0, a0 = dm.critical_point()
+    out = {"d": d, "alpha": alpha, "order": order, "weight": weight, **_coeff_json(th),
+           "warnings": notes, "xi0": x0, "A0": a0, "xi_left_limit": dm.xi_left_limit()}
+    if n_total is not None:
+        xi_m = dm.xi_m_of(th, n_total, S)
+    elif xi_m is None:
+        xi_m = 2.03
+    branch = "asymmetric" if xi_m > x0 else "symmetric"
+    st = dm.state(xi_m, branch)
+    out.update(xi_m=xi_m, branch=branch, xi_l=st.xi_l, xi_r=st.xi_r, eps=st.eps,
+               power_ratio=dm.power_ratio(xi_m) if branch == "asymmetric" else None)
+    if n_total is not None:
+        T0 = dm.wall_temperature(th, st, v_b)
+        prof = dm.compartment_profile(th, st.xi_l, T0, L)
+        out.update(n=n_total, S=S, L=L, v_b=v_b, T0=T0, pressure=prof.p,
+                   dissipated_power=dm.dissipated_power(th, st, v_b, L, S))
+    grid = np.linspace(xi_max / points, xi_max, points)
+    diag = dm.bifurcation_diagram(grid)
+    if csv_path:
+        with open(csv_path, "w", newline="") as fh:
+            w = csv.writer(fh)
+            w.writerow(["xi_m", "eps_asymmetric"])
+            w.writerows(zip(diag.xi_m, diag.eps, strict=True))
+    if plot:
+        _plot_demon(th, diag, st, plot)
+    if as_json:
+        click.echo(json.dumps(out, default=_jsonable))
+    else:
+        for k in ("xi0", "A0", "xi_m", "xi_l", "xi_r", "eps", "power_ratio"):
+            if out[k] is not None:
+                click.echo(f"{k:>12s} = {out[k]:.7g}")
+
+
+def _plot_demon(th, diag, st, path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(1, 3, figsize=(13, 4))
+    up = diag.xi_m > diag.xi0
+    ax[0].plot(diag.xi_m[~up], 0 * diag.xi_m[~up], "k-", label="symmetric (stable)")
+    ax[0].plot(diag.xi_m[up], 0 * diag.xi_m[up], "k--", lw=0.8, label="symmetric (unstable)")
+    ax[0].plot(diag.xi_m[up], diag.eps[up], "b-", label="asymmetric")
+    ax[0].plot(diag.xi_m[up], -diag.eps[up], "b-")
+    ax[0].set_xlabel("xi_m = sqrt(a) C sigma^(d-1) N/(2S)")
+    ax[0].set_ylabel("eps = (N - 2 N_l)/(2N)")
+    ax[0].legend(fontsize=7)
+    ax[0].set_title(f"xi0 = {diag.xi0:.6f}, A0 = {diag.A0:.6f}")
+    for xc, lab in ((st.xi_l, "left"), (st.xi_r, "right")):
+        pr = dm.compartment_profile(th, xc, 1.0, 1.0)
+        nbar = xc / (th.C * th.sqrt_a)  # particles per unit area in this compartment
+        ax[1].plot(pr.x, pr.n / nbar, label=f"{lab} (xi_c = {xc:.3f})")
+        ax[2].plot(pr.x, pr.T, label=lab)
+    ax[1].set_xlabel("x / L")
+    ax[1].set_ylabel("n L / N_c")
+    ax[2].set_xlabel("x / L")
+    ax[2].set_ylabel("T / T0")
+    ax[1].legend(fontsize=7)
+    ax[1].set_title(f"state xi_m = {st.xi_m:.3f}, eps = {st.eps:.3f}")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def main(argv: list[str] | None = None) -> None:
+    """Stand-alone entry (python -m solvers.cli): one-line errors, exit 2."""
+    try:
+        scene.main(args=argv, prog_name="scene", standalone_mode=False)
+    except click.ClickException as err:
+        click.echo(f"error: {err.format_message()}", err=True)
+        sys.exit(2)
+    except (ValueError, oc.BVPError) as err:
+        click.echo(f"error: {err}", err=True)
+        sys.exit(2)
+
+
+if __name__ == "__main__":
+    main()
+

@@ -1,0 +1,167 @@
+"""Coefficient provider for the steady solvers: reduced Navier-Stokes coefficients at one alpha.
+
+All values are dimensionless, in the reduced units of Brey, Dufty, Kim & Santos, PRE 58, 4638
+(1998) (BDKS): zeta* = zeta/nu0, eta* = eta/eta0, kappa* = kappa/kappa0,
+mu* = n mu/(T kappa0), with nu0 = n T/eta0 and the dilute elastic eta0, kappa0.
+
+Two routes, same numbers where both exist:
+
+* the generated fast code ``coeffs_generated.mono(d, order, weight)`` (orders 1..4, d = 2, 3),
+  used when the registry has the entry;
+* the Sonine engine ``chapman.api.mono_result`` otherwise (any order), which also supplies
+  the convergence diagnostics.
+
+For the generated route the convergence flag is computed the way the engine computes it: the
+relative change of eta*, kappa*, mu*, D* between orders N-1 and N must stay below 1e-2 (the
+engine's default ``rtol``); the engine's eigenvalue test is not available there.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from dataclasses import dataclass, field
+from functools import lru_cache
+
+WEIGHTS = ("maxwell", "hcs")
+# The engine's default relative tolerance between successive Sonine orders (chapman.mono).
+CONVERGENCE_RTOL = 1e-2
+
+
+class UnreliableCoefficientsWarning(UserWarning):
+    """The Sonine sequence of the coefficients a solver uses has not converged."""
+
+
+@dataclass(frozen=True)
+class Transport:
+    """Reduced coefficients of a dilute monodisperse granular gas at one alpha (BDKS units)."""
+
+    d: int
+    alpha: float
+    order: int
+    weight: str
+    zeta: float
+    kappa: float
+    mu: float
+    eta: float
+    a2: float
+    D: float
+    converged: bool
+    reasons: tuple[str, ...] = field(default=())
+    source: str = "engine"
+
+
+def check_inputs(d: int, alpha: float, order: int, weight: str) -> None:
+    """Raise ValueError naming the parameter and its allowed range."""
+    if d not in (2, 3):
+        raise ValueError(f"d must be 2 or 3, got {d!r}")
+    if not isinstance(alpha, (int, float)) or not math.isfinite(alpha) or not 0 < alpha <= 1:
+        raise ValueError(f"alpha must be in (0, 1], got {alpha!r}")
+    if not isinstance(order, int) or isinstance(order, bool) or order < 1:
+        raise ValueError(f"order must be an integer >= 1, got {order!r}")
+    if weight not in WEIGHTS:
+        raise ValueError(f"weight must be one of {WEIGHTS}, got {weight!r}")
+
+
+def _generated(d: int, order: int, weight: str):
+    """The generated coefficient object, or None when the registry lacks the entry."""
+    try:
+        import coeffs_generated
+    except ImportError:
+        return None
+    mono = getattr(coeffs_generated, "mono", None)
+    if mono is None:
+        return None
+    missing = getattr(coeffs_generated, "NotGeneratedError", LookupError)
+    try:
+        return mono(d=d, order=order, weight=weight)
+    except (missing, KeyError, ValueError, LookupError, NotImplementedError, ImportError):
+        return None
+
+
+_GEN_KEYS = {
+    "zeta": "cooling_rate",
+    "a2": "hcs_a2",
+    "eta": "shear_viscosity",
+    "kappa": "thermal_conductivity",
+    "mu": "heat_flux_density_coefficient",
+    "D": "self_diffusion",
+}
+
+
+def _from_generated(obj, alpha: float) -> dict[str, float]:
+    return {k: float(getattr(obj, name)(alpha)) for k, name in _GEN_KEYS.items()}
+
+
+def _diagnose(prev: dict[str, float], cur: dict[str, float]) -> list[str]:
+    reasons = []
+    for key in ("eta", "kappa", "mu", "D"):
+        if cur[key] != 0:
+            change = abs(cur[key] - prev[key]) / abs(cur[key])
+            if change > CONVERGENCE_RTOL:
+                reasons.append(f"{key}: relative change {change:.2g} between N-1 and N")
+    return reasons
+
+
+@lru_cache(maxsize=4096)
+def _transport(d: int, alpha: float, order: int, weight: str, route: str) -> Transport:
+    gen = _generated(d, order, weight) if route in ("auto", "generated") else None
+    if gen is not None:
+        values = _from_generated(gen, alpha)
+        reasons: list[str] = []
+        if order > 1:
+            lower = _generated(d, order - 1, weight)
+            if lower is not None:
+                reasons = _diagnose(_from_generated(lower, alpha), values)
+        return Transport(d, alpha, order, weight, converged=not reasons,
+                         reasons=tuple(reasons), source="generated", **values)
+    if route == "generated":
+        raise ValueError(f"coeffs_generated has no entry d={d}, order={order}, weight={weight}")
+    from chapman.api import mono_result
+
+    with warnings.catch_warnings():
+        # The engine warns by itself; the solvers re-issue one warning naming the scene.
+        warnings.simplefilter("ignore")
+        res = mono_result(d, alpha, order=order, weight=weight)
+    v = res.values
+    return Transport(d, alpha, order, weight, zeta=v["zeta"], kappa=v["kappa"], mu=v["mu"],
+                     eta=v["eta"], a2=v["a2"], D=v["D"], converged=bool(res.converged),
+                     reasons=tuple(res.reasons), source="engine")
+
+
+def transport(d: int, alpha: float, order: int = 1, weight: str = "maxwell",
+              route: str = "auto", warn: bool = True) -> Transport:
+    """Reduced coefficients (zeta*, kappa*, mu*, eta*, a2, D*) at one alpha.
+
+    ``route``: "auto" (generated registry if it has the entry, else the engine), "generated"
+    (ValueError if absent) or "engine".  When the Sonine sequence has not converged an
+    ``UnreliableCoefficientsWarning`` is issued (unless ``warn`` is False) with the reasons.
+    """
+    check_inputs(d, alpha, order, weight)
+    if route not in ("auto", "generated", "engine"):
+        raise ValueError(f"route must be 'auto', 'generated' or 'engine', got {route!r}")
+    tr = _transport(d, float(alpha), order, weight, route)
+    if warn and not tr.converged:
+        warnings.warn(unreliable_message(tr), UnreliableCoefficientsWarning, stacklevel=2)
+    return tr
+
+
+def unreliable_message(tr: Transport) -> str:
+    return (f"transport coefficients unreliable at alpha={tr.alpha}, d={tr.d}, "
+            f"order={tr.order}, weight={tr.weight} (Sonine sequence not converged: "
+            + "; ".join(tr.reasons) + ")")
+
+
+def first_sonine(d: int, alpha: float) -> dict[str, float]:
+    """Closed first-Sonine forms (BDKS 1998; Brey & Cubero 2001; Garzo & Montanero 2002).
+
+    Used as an independent oracle in the tests; c* = 2 a2 in the notation of seed 000 App. A.
+    """
+    a2 = 16 * (1 - alpha) * (1 - 2 * alpha**2) / (
+        9 + 24 * d - alpha * (41 - 8 * d) + 30 * alpha**2 * (1 - alpha))
+    zeta = (d + 2) / (4 * d) * (1 - alpha**2) * (1 + 3 * a2 / 16)
+    nu_k = (1 + alpha) / d * ((d - 1) / 2 + 3 * (d + 8) * (1 - alpha) / 16
+                              + (4 + 5 * d - 3 * (4 - d) * alpha) / 512 * a2)
+    kappa = (d - 1) / d * (1 + 2 * a2) / (nu_k - 2 * zeta)
+    mu = 2 * zeta * (kappa + (d - 1) * a2 / (d * zeta)) / (2 * nu_k - 3 * zeta)
+    return {"a2": a2, "zeta": zeta, "kappa": kappa, "mu": mu}
