@@ -239,7 +239,7 @@ def _min_eigenvalue(mass, op, problem) -> float:
 
 
 TAIL_WIDTHS = 4  # Gaussians per unknown
-TAIL_RATIOS = (2.0, 1.6)  # main width ratio, and the one used for the error estimate
+TAIL_RATIOS = (2.0, 2.5)  # main width ratio, and the wider one used for the error estimate
 
 
 def tail_result(d: int, alpha: float, order: int = 16, tol: float = 1e-4, dps: int = 60) -> dict:
@@ -248,8 +248,9 @@ def tail_result(d: int, alpha: float, order: int = 16, tol: float = 1e-4, dps: i
     ``order`` is the number of trial functions per unknown: min(4, order) widths
     theta_s = 2^s times K = order // widths polynomial terms. The error estimate of each
     coefficient is the larger of its change when K drops by one and when the width ratio is
-    1.6 instead of 2; ``converged`` means every estimate is below ``tol`` (relative) and the
-    truncated operators stay positive.
+    2.5 instead of 2 (a narrower set of widths fails like the Sonine family: high
+    polynomial degree on too narrow Gaussians). ``converged`` means every estimate is below
+    ``tol`` (relative) and the truncated operators stay positive.
     """
     check_dimension(d)
     check_order(order)
