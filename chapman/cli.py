@@ -274,6 +274,14 @@ def coeffs_tracer(d, m1, m2, s1, s2, a12, a22, order, density, temperature, as_j
     help="Relative change between orders above which converged is false.",
 )
 @click.option(
+    "--scheme",
+    type=click.Choice(["galerkin", "first-sonine"]),
+    default="galerkin",
+    show_default=True,
+    help="first-sonine (order 1): mass flux from k = 0 alone, heat flux from k = 1 fed by it "
+    "(the literature's first approximation); galerkin: the coupled system at order N.",
+)
+@click.option(
     "--json",
     "as_json",
     is_flag=True,
@@ -284,7 +292,7 @@ def coeffs_tracer(d, m1, m2, s1, s2, a12, a22, order, density, temperature, as_j
     "- lambda grad T; P = p I - eta (grad u + grad u^T - (2/d) I div u).",
 )
 def coeffs_mixture(
-    d, m1, m2, s1, s2, a12, x1, a11, a22, order, density, temperature, rtol, as_json
+    d, m1, m2, s1, s2, a12, x1, a11, a22, order, density, temperature, rtol, scheme, as_json
 ) -> None:
     """Binary mixture: Navier–Stokes mass, heat and momentum flux coefficients (Maxwellian
     reference states at the HCS temperatures)."""
@@ -292,7 +300,7 @@ def coeffs_mixture(
     from chapman.mixture.transport import mixture_transport
 
     mix = BinaryMixture(int(d), m1, m2, s1, s2, x1, a11, a22, a12)
-    result = mixture_transport(mix, order, density, temperature, rtol=rtol)
+    result = mixture_transport(mix, order, density, temperature, rtol=rtol, scheme=scheme)
     payload = {
         **result.values,
         "gamma": result.gamma,

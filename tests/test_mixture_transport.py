@@ -60,3 +60,26 @@ def test_heavy_species_goes_to_the_cold_side():
     # elastic hard spheres: the heavier species has a positive thermal diffusion coefficient
     v = mixture_transport(BinaryMixture(3, 3.0, 1.0, 1.0, 1.0, 0.5, 1, 1, 1), 2).values
     assert v["Dprime"] > 0 and v["D"] > 0 and v["lambda"] > 0 and v["eta"] > 0
+
+
+@pytest.mark.parametrize("d", [2, 3])
+def test_first_sonine_scheme_is_the_classical_first_approximation(d):
+    # Chapman & Cowling, first approximation of the mutual diffusion coefficient of elastic
+    # hard spheres, [D12]_1 = 3/(8 n sigma12^2) sqrt(kT (m1+m2)/(2 pi m1 m2)) (d = 3), and
+    # 1/(2 n sigma12) sqrt(...) for disks; the Garzó–Dufty D is n [D12]_1. Thermal diffusion
+    # is absent at this order for elastic collisions.
+    m1, m2, s1, s2 = 3.0, 1.0, 1.0, 1.4
+    v = mixture_transport(
+        BinaryMixture(d, m1, m2, s1, s2, 0.3, 1, 1, 1), 1, scheme="first-sonine"
+    ).values
+    s12 = (s1 + s2) / 2
+    root = mpmath.sqrt((m1 + m2) / (2 * mpmath.pi * m1 * m2))
+    expected = 3 / (8 * s12**2) * root if d == 3 else 1 / (2 * s12) * root
+    assert v["D"] == pytest.approx(float(expected), rel=1e-13)
+    assert v["Dprime"] == 0.0
+
+
+def test_first_sonine_scheme_only_at_order_one():
+    with pytest.raises(ValueError, match="order-1 approximation"):
+        mixture_transport(BinaryMixture(3, 2.0, 1.0, 1.0, 1.0, 0.5, 0.9, 0.9, 0.9), 2,
+                          scheme="first-sonine")

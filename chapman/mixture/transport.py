@@ -39,7 +39,7 @@ from chapman.linalg import to_mpf
 from chapman.mixture.hcs import BinaryMixture, hcs_state
 from chapman.mixture.pair import PairMoments, sphere_area
 from chapman.sonine import RANK_TENSOR, RANK_VECTOR, sonine, sonine_index, x_coefficients
-from chapman.spec import check_order
+from chapman.spec import check_choice, check_order
 
 KEYS = ("D", "Dp", "Dprime", "Ddoubleprime", "L", "lambda", "eta")
 
@@ -210,17 +210,25 @@ def mixture_transport(
     n: float = 1.0,
     temperature: float = 1.0,
     rtol: float | None = None,
+    scheme: str = "galerkin",
 ) -> MixtureTransport:
     """D, D_p, D', D'', L, lambda, eta (physical units, Garzó–Dufty definitions).
+
+    ``scheme='first-sonine'`` (order 1 only) decouples the mass flux (k = 0) from the heat
+    flux (k = 1): the first Sonine approximation of the literature, in which elastic thermal
+    diffusion vanishes; 'galerkin' (default) solves the full coupled system at order N.
 
     With ``rtol``, the order-N values are compared with order N+1 (N = 1) or N-1 and
     ``converged`` says whether every coefficient changed by less than rtol (relative to the
     largest of the diffusion or heat coefficients, so that vanishing ones do not count).
     """
     check_order(order)
+    check_choice(scheme, SCHEMES, "scheme")
+    if scheme == "first-sonine" and order != 1:
+        raise ValueError(f"scheme='first-sonine' is the order-1 approximation; got order={order}")
     with mpmath.workdps(30):
         state = MixtureState.build(mix, n, temperature)
-        values = _solve(state, order)
+        values = _solve(state, order, scheme)
         other = _solve(state, order + 1 if order == 1 else order - 1) if rtol else None
     t1, t2 = state.temps
     result = MixtureTransport(
@@ -239,7 +247,33 @@ def mixture_transport(
     return result
 
 
-def _solve(state: MixtureState, order: int) -> dict:
+SCHEMES = ("galerkin", "first-sonine")
+
+
+def _linear_solve(op, rhs, terms: int, scheme: str):
+    """Solve op x = rhs; 'first-sonine' (order 1 only): the mass-flux part (k = 0 rows and
+    columns) alone, then the k = 1 part with the k = 0 solution as a given source - the
+    first approximation of Chapman–Cowling / Garzó–Dufty for diffusion and heat flux."""
+    if scheme == "galerkin":
+        return mpmath.lu_solve(op, rhs)
+    first = [r for r in range(op.rows) if r % terms == 0]
+    second = [r for r in range(op.rows) if r % terms != 0]
+
+    def sub(matrix, rows, cols):
+        return mpmath.matrix([[matrix[r, c] for c in cols] for r in rows])
+
+    x0 = mpmath.lu_solve(sub(op, first, first), sub(rhs, first, [0]))
+    rhs1 = sub(rhs, second, [0]) - sub(op, second, first) * x0
+    x1 = mpmath.lu_solve(sub(op, second, second), rhs1)
+    out = mpmath.matrix(op.rows, 1)
+    for i, r in enumerate(first):
+        out[r] = x0[i]
+    for i, r in enumerate(second):
+        out[r] = x1[i]
+    return out
+
+
+def _solve(state: MixtureState, order: int, scheme: str = "galerkin") -> dict:
     mix, d = state.mix, state.mix.d
     vec = MixtureSystem(state, RANK_VECTOR, order + 1)
     ten = MixtureSystem(state, RANK_TENSOR, order)
@@ -280,13 +314,13 @@ def _solve(state: MixtureState, order: int) -> dict:
         rhs_bc[r], rhs_bc[big + r] = src_p[r], src_t[r]
     constraint_rows = (t, big + t)  # species 2, k = 0 of B and of C
     _impose_momentum(op_bc, rhs_bc, state, vec, constraint_rows, blocks=(0, big))
-    sol_bc = mpmath.lu_solve(op_bc, rhs_bc)
+    sol_bc = _linear_solve(op_bc, rhs_bc, t, scheme)
     x_b = mpmath.matrix([sol_bc[r] for r in range(big)])
     x_c = mpmath.matrix([sol_bc[big + r] for r in range(big)])
     rhs_a = src_x + zeta * state.dlog_zeta * (p * (mass * x_b) + temp * (mass * x_c))
     op_a = lin.copy()
     _impose_momentum(op_a, rhs_a, state, vec, (t,), blocks=(0,))
-    x_a = mpmath.lu_solve(op_a, rhs_a)
+    x_a = _linear_solve(op_a, rhs_a, t, scheme)
 
     # tensor
     ten_op = ten.collision + zeta / 2 * ten.drift + zeta / 2 * ten.mass
