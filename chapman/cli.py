@@ -188,25 +188,37 @@ def _mixture_options(func):
 @click.option("--n", "density", type=POSITIVE, default=1.0, show_default=True)
 @click.option("--T", "temperature", type=POSITIVE, default=1.0, show_default=True)
 @click.option(
+    "--cumulants/--maxwellian",
+    default=False,
+    show_default=True,
+    help="Include the species' fourth cumulants c1, c2 (linear truncation) or not.",
+)
+@click.option(
     "--json",
     "as_json",
     is_flag=True,
     help="Print one JSON object: gamma (T1/T2), T1_over_T, T2_over_T, zeta (cooling "
-    "rate at the given n and T, physical units).",
+    "rate at the given n and T, physical units); c1, c2 with --cumulants.",
 )
-def coeffs_mixture_hcs(d, m1, m2, s1, s2, a12, x1, a11, a22, density, temperature, as_json) -> None:
-    """Binary mixture HCS at Maxwellian order: temperature ratio and cooling rate."""
+def coeffs_mixture_hcs(
+    d, m1, m2, s1, s2, a12, x1, a11, a22, density, temperature, cumulants, as_json
+) -> None:
+    """Binary mixture HCS: temperature ratio and cooling rate (Maxwellian order, or with the
+    species' fourth cumulants)."""
+    from chapman.mixture.cumulants import cumulant_hcs
     from chapman.mixture.hcs import BinaryMixture, temperature_ratio
 
-    hcs = temperature_ratio(
-        BinaryMixture(int(d), m1, m2, s1, s2, x1, a11, a22, a12), density, temperature
-    )
+    mix = BinaryMixture(int(d), m1, m2, s1, s2, x1, a11, a22, a12)
+    solver = cumulant_hcs if cumulants else temperature_ratio
+    hcs = solver(mix, density, temperature)
     payload = {
         "gamma": hcs.gamma,
         "T1_over_T": hcs.temperature_ratios[0],
         "T2_over_T": hcs.temperature_ratios[1],
         "zeta": hcs.zeta,
     }
+    if cumulants:
+        payload.update(c1=hcs.cumulants[0], c2=hcs.cumulants[1])
     _emit(payload, as_json)
 
 

@@ -156,3 +156,22 @@ def test_short_md_run_matches_theory() -> None:
     assert row["flow_max"] < 10 and row["density_ratio_mean"] < 1.1
     assert np.isfinite(row["a2_1"]) and np.isfinite(row["a2_2"])
     assert wall < 60  # budget: < 30 s on the reference machine
+
+
+def test_cumulant_theory_against_md_3d():
+    # The linear-cumulant HCS (chapman.mixture.cumulants) predicts gamma with the species'
+    # c_i from the moment equations instead of the MD's. Tolerance: 3 sigma of the MD plus
+    # 0.3 % for the terms both truncations drop (c_i c_j, a3): the residual the helper found
+    # when the MD-measured cumulants were inserted (module docstring) is at most 0.26 % in 3D.
+    from chapman.mixture.cumulants import cumulant_hcs
+
+    for row in _rows():
+        if row["d"] != 3:
+            continue
+        mix = BinaryMixture(3, row["m1"], row["m2"], 1.0, 1.0, row["x1"],
+                            row["alpha"], row["alpha"], row["alpha"])
+        theory = cumulant_hcs(mix).gamma
+        md, err = row["gamma"], row["gamma_err"]
+        assert abs(theory - md) < 3 * err + 3e-3 * md, (row, theory)
+        # and it is closer to the MD than the Maxwellian-order theory
+        assert abs(theory - md) < abs(temperature_ratio(mix).gamma - md)
