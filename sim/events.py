@@ -4,13 +4,15 @@ Units: any consistent set (the scenes use m = sigma = 1). Times, lengths and vel
 are in those units; the vertical axis is the last one (index d-1), gravity points to -z.
 
 Design (see /work/shared/notes/EDMD.md): one scheduled event per particle (its earliest),
-kept in an indexed binary min-heap; a pair event is valid while the partner's collision
+kept in an indexed 4-ary min-heap; a pair event is valid while the partner's collision
 counter equals the value stored when it was scheduled (lazy invalidation, nothing is
 deleted).  Particles carry their own time ``tp`` (lazy update): only the particles
 involved in an event are advanced.  Pair prediction follows the stable algorithm of
 Bannerman, Strobl, Formella & Poeschel, Comput. Part. Mech. 1, 191 (2014): approaching
 pairs that overlap by round-off collide at once, and no negative time is ever scheduled.
-Everything runs inside :func:`run_kernel`; nothing is allocated per event.
+Everything runs inside :func:`run_kernel`; nothing is allocated per event.  Periodic boxes
+without gravity or walls can use neighbour lists with a shell instead of cell crossings
+(``IP_NBL``, see the section "Neighbour lists" below).
 """
 
 from __future__ import annotations
@@ -27,6 +29,7 @@ EV_LID = 4
 EV_SIDE = 5  # evp = 2*dim + (1 if the upper wall)
 EV_WFACE = 6
 EV_WTIP = 7
+EV_SHELL = 8  # neighbour-list mode: the particle leaves its shell (list rebuild)
 
 # Integer parameters ``ip``.
 IP_D = 0
@@ -37,7 +40,8 @@ IP_WALL = 4  # internal vertical wall x = wall_x for z >= wall_h (2D, g = 0)
 IP_TC = 5
 IP_WINDOW = 6  # events per window of the inelastic-collapse detector
 IP_NHIST = 7
-IP_SIZE = 8
+IP_NBL = 8  # 1: neighbour lists with a shell (periodic, no gravity, no walls)
+IP_SIZE = 9
 
 FLOOR_NONE = 0
 FLOOR_ELASTIC = 1
@@ -57,13 +61,15 @@ FP_NU0C = 8  # nu0 = FP_NU0C * sqrt(T) (HCS scaled time), 0 disables it
 FP_AMP = 9  # sinusoidal floor amplitude
 FP_OMEGA = 10  # sinusoidal floor angular frequency
 FP_VBTOP = 11  # sawtooth lid speed (moving down): v_z' = -2 v_top - v_z
-FP_SIZE = 12
+FP_SHELL = 12  # neighbour-list shell width delta (lists hold centres closer than sigma + delta)
+FP_SMAX = 13  # largest diameter (neighbour-list cutoff)
+FP_SIZE = 14
 
 # Accumulators ``acc`` (float64 so that the whole state is one kind of array).
 AC_T = 0  # current time
 AC_NPAIR = 1
 AC_NWALL = 2
-AC_NCELL = 3
+AC_NCELL = 3  # cell crossings (list rebuilds in neighbour-list mode)
 AC_NEV = 4
 AC_EDISS = 5  # energy dissipated in pair collisions
 AC_EINJ = 6  # energy injected by the floor
@@ -74,21 +80,27 @@ AC_WPREV = 10  # duration of the previous window
 AC_WCOUNT = 11
 AC_NELASTIC_TC = 12  # collisions made elastic by the TC model
 AC_NSTALE = 13  # invalidated pair events popped from the heap
-AC_SIZE = 14
+AC_NBOVER = 14  # a neighbour list is full (the driver enlarges them and restarts)
+AC_SIZE = 15
 
 STATUS_OK = 0
 STATUS_COLLAPSE = 1
+STATUS_NBOVER = 2
 
 INF = np.inf
 
 
 @njit(cache=True)
 def heap_up(heap, hpos, hk, k):
-    """Sift up; the keys hk are stored by heap position (contiguous reads)."""
+    """Sift up in the 4-ary heap; the keys hk are stored by heap position (contiguous reads).
+
+    Four children per node: half the depth of a binary heap and the children's keys in one
+    cache line.
+    """
     i = heap[k]
     ti = hk[k]
     while k > 0:
-        pk = (k - 1) >> 1
+        pk = (k - 1) >> 2
         if hk[pk] <= ti:
             break
         p = heap[pk]
@@ -106,18 +118,24 @@ def heap_down(heap, hpos, hk, k, n):
     i = heap[k]
     ti = hk[k]
     while True:
-        c = 2 * k + 1
+        c = 4 * k + 1
         if c >= n:
             break
-        if c + 1 < n and hk[c + 1] < hk[c]:
-            c += 1
-        if hk[c] >= ti:
+        # Smallest child (the first one on ties).
+        cm = c
+        tm = hk[c]
+        last = min(c + 4, n)
+        for cc in range(c + 1, last):
+            if hk[cc] < tm:
+                tm = hk[cc]
+                cm = cc
+        if tm >= ti:
             break
-        q = heap[c]
+        q = heap[cm]
         heap[k] = q
-        hk[k] = hk[c]
+        hk[k] = tm
         hpos[q] = k
-        k = c
+        k = cm
     heap[k] = i
     hk[k] = ti
     hpos[i] = k
@@ -137,7 +155,7 @@ def heap_build(heap, hpos, hk, evt, n):
         heap[k] = k
         hpos[k] = k
         hk[k] = evt[k]
-    for k in range(n // 2 - 1, -1, -1):
+    for k in range((n - 2) // 4, -1, -1):
         heap_down(heap, hpos, hk, k, n)
 
 
@@ -511,17 +529,239 @@ def kinetic_energy(v, m):
     return e
 
 
+# ---------------------------------------------------------------------------------------
+# Neighbour lists with a shell (periodic boxes without gravity or walls).
+#
+# Each particle i has a centre c_i (its position when its list was last built) and stays
+# within delta/2 of it: leaving that sphere is an event (EV_SHELL) that rebuilds its list.
+# Lists are symmetric and hold every j with |c_i - c_j| < sigma_ij + delta (minimum image),
+# so a pair that can touch before either particle leaves its shell is listed.  Rebuilds do
+# not change trajectories: no collision counter changes and stored predictions stay valid.
+# Cells hold particles by centre (width >= sigma_max + delta) and are only used to build
+# lists.  Positions are folded into the box at rebuilds only (|r - c| <= delta/2 between).
+# ---------------------------------------------------------------------------------------
+
+
+@njit(cache=True)
+def _mimage(dx, lk):
+    if dx > 0.5 * lk:
+        return dx - lk
+    if dx < -0.5 * lk:
+        return dx + lk
+    return dx
+
+
+@njit(cache=True)
+def nb_unlink(i, j, nbl, nbn):
+    """Remove j from the list of i (swap with the last entry)."""
+    n_i = nbn[i]
+    for a in range(n_i):
+        if nbl[i, a] == j:
+            nbl[i, a] = nbl[i, n_i - 1]
+            nbn[i] = n_i - 1
+            return
+
+
+@njit(cache=True)
+def nb_scan(i, ctr, P, nbl, nbn, cellc, head, L, nc, d, shell, only_greater, fp, acc):
+    """Link i with every j (j > i if only_greater) whose centre is within sigma_ij + delta."""
+    lo2, hi2 = (-1, 2) if d == 3 else (0, 1)
+    c0i = ctr[i, 0]
+    c1i = ctr[i, 1]
+    c2i = ctr[i, 2] if d == 3 else 0.0
+    # Cutoff sigma_i/2 + sigma_max/2 + delta (a superset for mixtures), with a relative
+    # margin against round-off in the escape times.
+    rc = (0.5 * (P[i, 7] + fp[FP_SMAX]) + shell) * (1.0 + 1e-9)
+    rc2 = rc * rc
+    cap = nbl.shape[1]
+    for o2 in range(lo2, hi2):
+        if d == 3:
+            c2 = cellc[i, 2] + o2
+            if c2 < 0:
+                c2 += nc[2]
+            elif c2 >= nc[2]:
+                c2 -= nc[2]
+        else:
+            c2 = 0
+        for o1 in range(-1, 2):
+            c1 = cellc[i, 1] + o1
+            if c1 < 0:
+                c1 += nc[1]
+            elif c1 >= nc[1]:
+                c1 -= nc[1]
+            base = nc[0] * (c1 + nc[1] * c2)
+            for o0 in range(-1, 2):
+                c0 = cellc[i, 0] + o0
+                if c0 < 0:
+                    c0 += nc[0]
+                elif c0 >= nc[0]:
+                    c0 -= nc[0]
+                j = head[c0 + base]
+                while j >= 0:
+                    # ctr[j, 3] mirrors nxt[j]: one row per candidate.
+                    jn = int(ctr[j, 3])
+                    if j != i and (j > i or not only_greater):
+                        dx = _mimage(c0i - ctr[j, 0], L[0])
+                        dy = _mimage(c1i - ctr[j, 1], L[1])
+                        dz = _mimage(c2i - ctr[j, 2], L[2]) if d == 3 else 0.0
+                        if dx * dx + dy * dy + dz * dz < rc2:
+                            if nbn[i] >= cap or nbn[j] >= cap:
+                                acc[AC_NBOVER] = 1.0  # lists are rebuilt larger
+                            else:
+                                nbl[i, nbn[i]] = j
+                                nbn[i] += 1
+                                nbl[j, nbn[j]] = i
+                                nbn[j] += 1
+                    j = jn
+
+
+@njit(cache=True)
+def nb_build_all(P, ctr, nbl, nbn, cellc, head, nxt, L, nc, fp, ip, acc):
+    """All lists from the current centres (cells must hold the particles by centre)."""
+    n = P.shape[0]
+    d = ip[IP_D]
+    nbn[:] = 0
+    for i in range(n):
+        ctr[i, 3] = nxt[i]
+    for i in range(n):
+        nb_scan(i, ctr, P, nbl, nbn, cellc, head, L, nc, d, fp[FP_SHELL], True, fp, acc)
+
+
+@njit(cache=True)
+def nb_rebuild(i, P, img, ctr, nbl, nbn, cellc, cell, head, nxt, prv, L, w, nc, fp, ip, acc):
+    """New centre (the folded position, particle i already at the event time) and list."""
+    d = ip[IP_D]
+    for a in range(nbn[i]):
+        nb_unlink(nbl[i, a], i, nbl, nbn)
+    nbn[i] = 0
+    lin = 0
+    stride = 1
+    for k in range(d):
+        x = P[i, k]
+        if x >= L[k]:
+            x -= L[k]
+            img[i, k] += 1.0
+        elif x < 0.0:
+            x += L[k]
+            img[i, k] -= 1.0
+        P[i, k] = x
+        ctr[i, k] = x
+        c = int(np.floor(x / w[k]))
+        c = min(max(c, 0), nc[k] - 1)
+        cellc[i, k] = c
+        lin += c * stride
+        stride *= nc[k]
+    if lin != cell[i]:
+        p = prv[i]
+        cell_remove(i, head, nxt, prv, cell)
+        if p >= 0:
+            ctr[p, 3] = nxt[p]
+        cell_insert(i, lin, head, nxt, prv, cell)
+        ctr[i, 3] = nxt[i]
+    nb_scan(i, ctr, P, nbl, nbn, cellc, head, L, nc, d, fp[FP_SHELL], False, fp, acc)
+
+
+@njit(cache=True)
+def predict_nb(i, t, P, cnt, evt, evtype, evp, evpc, ct, cp, cpc, ctr, nbl, nbn, L, fp, ip):
+    """Earliest event of particle i (at time t) in neighbour-list mode: shell escape or pair."""
+    d = ip[IP_D]
+    ri0 = P[i, 0]
+    ri1 = P[i, 1]
+    ri2 = P[i, 2] if d == 3 else 0.0
+    vi0 = P[i, 3]
+    vi1 = P[i, 4]
+    vi2 = P[i, 5] if d == 3 else 0.0
+    # Shell escape: |r - c + v t| = delta/2, first root (the particle is inside).
+    e0 = ri0 - ctr[i, 0]
+    e1 = ri1 - ctr[i, 1]
+    e2 = ri2 - ctr[i, 2] if d == 3 else 0.0
+    rr = 0.5 * fp[FP_SHELL]
+    vv = vi0 * vi0 + vi1 * vi1 + vi2 * vi2
+    best = INF
+    if vv > 0.0:
+        bb = e0 * vi0 + e1 * vi1 + e2 * vi2
+        cc = e0 * e0 + e1 * e1 + e2 * e2 - rr * rr
+        if cc >= 0.0:
+            # On or outside the sphere by round-off: rebuild now unless it is moving in
+            # and will cross the sphere (then at the far root).
+            best = 0.0
+            if bb <= 0.0 and bb * bb >= vv * cc:
+                best = (-bb + np.sqrt(bb * bb - vv * cc)) / vv
+        else:
+            sq = np.sqrt(bb * bb - vv * cc)
+            best = -cc / (bb + sq) if bb > 0.0 else (sq - bb) / vv
+    btype = EV_SHELL
+    bp = -1
+    bpc = 0
+    pbest = INF
+    pp = -1
+    ppc = 0
+    si = P[i, 7]
+    for a in range(nbn[i]):
+        j = nbl[i, a]
+        dtj = t - P[j, 6]
+        dx0 = _mimage(ri0 - (P[j, 0] + P[j, 3] * dtj), L[0])
+        dv0 = vi0 - P[j, 3]
+        dx1 = _mimage(ri1 - (P[j, 1] + P[j, 4] * dtj), L[1])
+        dv1 = vi1 - P[j, 4]
+        if d == 3:
+            dx2 = _mimage(ri2 - (P[j, 2] + P[j, 5] * dtj), L[2])
+            dv2 = vi2 - P[j, 5]
+        else:
+            dx2 = 0.0
+            dv2 = 0.0
+        b = dx0 * dv0 + dx1 * dv1 + dx2 * dv2
+        if b < 0.0:
+            sij = 0.5 * (si + P[j, 7])
+            cc = dx0 * dx0 + dx1 * dx1 + dx2 * dx2 - sij * sij
+            if cc <= 0.0:
+                tij = 0.0  # overlapping by round-off and approaching
+            else:
+                vvp = dv0 * dv0 + dv1 * dv1 + dv2 * dv2
+                disc = b * b - vvp * cc
+                if disc < 0.0:
+                    tij = INF
+                else:
+                    tij = cc / (-b + np.sqrt(disc))
+            if tij < pbest:
+                pbest = tij
+                pp = j
+                ppc = cnt[j]
+    ct[i] = t + pbest
+    cp[i] = pp
+    cpc[i] = ppc
+    if pbest < best:
+        best = pbest
+        btype = EV_PAIR
+        bp = pp
+        bpc = ppc
+    evt[i] = t + best
+    evtype[i] = btype
+    evp[i] = bp
+    evpc[i] = bpc
+
+
 @njit(cache=True)
 def init_events(P, cnt, evt, evtype, evp, evpc, ct, cp, cpc, cellc, head, nxt,
-                heap, hpos, hk, L, w, nc, per, fp, ip, acc):
-    """Bring every particle to the current time and schedule all events (start or restart)."""
+                heap, hpos, hk, L, w, nc, per, fp, ip, acc, ctr, nbl, nbn):
+    """Bring every particle to the current time and schedule all events (start or restart).
+
+    In neighbour-list mode the centres ``ctr`` and the cells (by centre) must be set; the
+    lists are built here.
+    """
     n = P.shape[0]
     t = acc[AC_T]
     for i in range(n):
         advance(i, t, P, ip[IP_D], fp[FP_G], ip[IP_D] - 1)
-    for i in range(n):
-        predict(i, t, P, cnt, evt, evtype, evp, evpc, ct, cp, cpc, cellc, head,
-                nxt, L, w, nc, per, fp, ip, -1, 0)
+    if ip[IP_NBL] != 0:
+        nb_build_all(P, ctr, nbl, nbn, cellc, head, nxt, L, nc, fp, ip, acc)
+        for i in range(n):
+            predict_nb(i, t, P, cnt, evt, evtype, evp, evpc, ct, cp, cpc, ctr, nbl, nbn, L,
+                       fp, ip)
+    else:
+        for i in range(n):
+            predict(i, t, P, cnt, evt, evtype, evp, evpc, ct, cp, cpc, cellc, head,
+                    nxt, L, w, nc, per, fp, ip, -1, 0)
     heap_build(heap, hpos, hk, evt, n)
 
 
@@ -529,7 +769,7 @@ def init_events(P, cnt, evt, evtype, evp, evpc, ct, cp, cpc, cellc, head, nxt,
 def run_kernel(P, img, m, sp, alpha, cnt, tlast, evt, evtype, evp, evpc,
                ct, cp, cpc, heap, hpos, hk, cellc, cell, head, nxt, prv, L, w, nc, per, fp, ip,
                acc,
-               hist_coll, hist_diss, stop_pair, t_stop):
+               hist_coll, hist_diss, stop_pair, t_stop, ctr, nbl, nbn):
     """Process events until ``acc[AC_NPAIR] >= stop_pair`` or the next event is after t_stop.
 
     ``P`` packs each particle in one row (x, y, z | vx, vy, vz | own time | diameter;
@@ -548,6 +788,7 @@ def run_kernel(P, img, m, sp, alpha, cnt, tlast, evt, evtype, evp, evpc,
     tcm = fp[FP_TC]
     # Degrees of freedom for the HCS scaled time; momentum is conserved there (zero total).
     ndof = d * n
+    use_nb = ip[IP_NBL] != 0
     while acc[AC_NPAIR] < stop_pair:
         i = heap[0]
         tev = evt[i]
@@ -564,8 +805,12 @@ def run_kernel(P, img, m, sp, alpha, cnt, tlast, evt, evtype, evp, evpc,
             j = evp[i]
             if cnt[j] != evpc[i]:
                 advance(i, tev, P, d, g, vd)
-                predict(i, tev, P, cnt, evt, evtype, evp, evpc, ct, cp, cpc, cellc,
-                        head, nxt, L, w, nc, per, fp, ip, -1, 0)
+                if use_nb:
+                    predict_nb(i, tev, P, cnt, evt, evtype, evp, evpc, ct, cp, cpc, ctr, nbl,
+                               nbn, L, fp, ip)
+                else:
+                    predict(i, tev, P, cnt, evt, evtype, evp, evpc, ct, cp, cpc, cellc,
+                            head, nxt, L, w, nc, per, fp, ip, -1, 0)
                 heap_update(heap, hpos, hk, evt, i, n)
                 acc[AC_NEV] -= 1.0  # stale events are not events
                 acc[AC_NSTALE] += 1.0
@@ -627,12 +872,32 @@ def run_kernel(P, img, m, sp, alpha, cnt, tlast, evt, evtype, evp, evpc,
             tlast[i] = tev
             tlast[j] = tev
             acc[AC_NPAIR] += 1.0
-            predict(i, tev, P, cnt, evt, evtype, evp, evpc, ct, cp, cpc, cellc,
-                    head, nxt, L, w, nc, per, fp, ip, -1, 0)
+            if use_nb:
+                predict_nb(i, tev, P, cnt, evt, evtype, evp, evpc, ct, cp, cpc, ctr, nbl,
+                           nbn, L, fp, ip)
+                heap_update(heap, hpos, hk, evt, i, n)
+                predict_nb(j, tev, P, cnt, evt, evtype, evp, evpc, ct, cp, cpc, ctr, nbl,
+                           nbn, L, fp, ip)
+                heap_update(heap, hpos, hk, evt, j, n)
+            else:
+                predict(i, tev, P, cnt, evt, evtype, evp, evpc, ct, cp, cpc, cellc,
+                        head, nxt, L, w, nc, per, fp, ip, -1, 0)
+                heap_update(heap, hpos, hk, evt, i, n)
+                predict(j, tev, P, cnt, evt, evtype, evp, evpc, ct, cp, cpc, cellc,
+                        head, nxt, L, w, nc, per, fp, ip, -1, 0)
+                heap_update(heap, hpos, hk, evt, j, n)
+        elif et == EV_SHELL:
+            advance(i, tev, P, d, g, vd)
+            nb_rebuild(i, P, img, ctr, nbl, nbn, cellc, cell, head, nxt, prv, L, w, nc, fp, ip,
+                       acc)
+            acc[AC_NCELL] += 1.0
+            predict_nb(i, tev, P, cnt, evt, evtype, evp, evpc, ct, cp, cpc, ctr, nbl, nbn, L,
+                       fp, ip)
             heap_update(heap, hpos, hk, evt, i, n)
-            predict(j, tev, P, cnt, evt, evtype, evp, evpc, ct, cp, cpc, cellc,
-                    head, nxt, L, w, nc, per, fp, ip, -1, 0)
-            heap_update(heap, hpos, hk, evt, j, n)
+            if acc[AC_NBOVER] != 0.0:
+                # A list is full: the driver enlarges all lists, rebuilds them from the
+                # centres and reschedules every particle (deterministic, same in a resume).
+                return STATUS_NBOVER
         elif et == EV_CELL:
             advance(i, tev, P, d, g, vd)
             k = evp[i] >> 1

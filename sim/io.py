@@ -15,6 +15,7 @@ from typing import Any
 import h5py
 import numpy as np
 
+from sim import events as ev
 from sim.state import SimState
 
 UNITS = "m = sigma = 1 (scene units), k_B = 1: T = m <c^2>/d; time in the same units"
@@ -79,8 +80,20 @@ def load_checkpoint(path: str | os.PathLike[str]) -> SimState:
         if f.attrs.get("kind") != "sim-checkpoint":
             raise ValueError(f"{path} is not a sim checkpoint")
         params = json.loads(f.attrs["params"])
-        arrays = {name: np.ascontiguousarray(f["state"][name][()]) for name in SimState.ARRAYS}
-    return SimState(params=params, **arrays)
+        # Arrays added later (neighbour lists) are absent from older checkpoints.
+        arrays = {name: np.ascontiguousarray(f["state"][name][()]) for name in SimState.ARRAYS
+                  if name in f["state"]}
+    old_format = arrays["ip"].shape[0] < ev.IP_SIZE
+    for name, size in (("ip", ev.IP_SIZE), ("fp", ev.FP_SIZE), ("acc", ev.AC_SIZE)):
+        if arrays[name].shape[0] < size:
+            arrays[name] = np.concatenate([arrays[name],
+                                           np.zeros(size - arrays[name].shape[0],
+                                                    arrays[name].dtype)])
+    st = SimState(params=params, **arrays)
+    if old_format:
+        # Written before the 4-ary event heap: rebuild it from the event times.
+        ev.heap_build(st.heap, st.hpos, st.hk, st.evt, st.n)
+    return st
 
 
 def write_results(path: str | os.PathLike[str], params: dict[str, Any],

@@ -110,8 +110,12 @@ def build_hcs(d: int = 3, alpha: float = 0.9, n: int = 2000, phi: float = 0.01,
 
 
 def build_equilibrium(d: int = 3, n: int = 32000, phi: float = 0.3, seed: int = 0,
-                      temperature: float = 1.0) -> SimState:
-    """Elastic hard spheres/disks (m = sigma = 1) on a lattice in a periodic box, to be melted."""
+                      temperature: float = 1.0,
+                      neighbour_lists: bool | None = None) -> SimState:
+    """Elastic hard spheres/disks (m = sigma = 1) on a lattice in a periodic box, to be melted.
+
+    ``neighbour_lists``: see :func:`sim.state.make_state` (None: automatic choice).
+    """
     _check_d(d)
     if not (0 < phi < 0.52 if d == 3 else 0 < phi < 0.78):
         raise ValueError(f"phi must be in (0, {0.52 if d == 3 else 0.78}) for a simple-cubic "
@@ -124,7 +128,7 @@ def build_equilibrium(d: int = 3, n: int = 32000, phi: float = 0.3, seed: int = 
     params = dict(scene="equilibrium", d=d, n=n, phi=phi, seed=seed, temperature0=temperature,
                   alpha=1.0, box=side)
     return make_state(params, pos, vel, box=box, periodic=np.ones(d, np.int64), m=1.0, sig=1.0,
-                      species=0, alpha=np.array([[1.0]]))
+                      species=0, alpha=np.array([[1.0]]), neighbour_lists=neighbour_lists)
 
 
 def build_column(alpha: float = 0.95, n_x: float = 6.0, width: float = 50.0, v_b: float = 6.0,

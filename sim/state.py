@@ -65,13 +65,18 @@ class SimState:
     hist_coll: np.ndarray
     hist_diss: np.ndarray
     r0: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
+    # Neighbour-list mode (ip[IP_NBL] = 1): list centres, lists, list lengths; in cell mode
+    # one-row placeholders.
+    ctr: np.ndarray = field(default_factory=lambda: np.zeros((1, 4)))
+    nbl: np.ndarray = field(default_factory=lambda: np.zeros((1, 1), np.int32))
+    nbn: np.ndarray = field(default_factory=lambda: np.zeros(1, np.int64))
 
     ARRAYS = (
         "r", "v", "tp", "img", "m", "sig", "sp", "alpha", "cnt", "tlast", "evt", "evtype",
         "evp", "evpc", "ct", "cp", "cpc", "heap", "hpos", "hk", "cellc", "cell", "head", "nxt",
         "prv",
         "L", "w", "nc",
-        "per", "fp", "ip", "acc", "hist_coll", "hist_diss", "r0",
+        "per", "fp", "ip", "acc", "hist_coll", "hist_diss", "r0", "ctr", "nbl", "nbn",
     )
 
     @property
@@ -94,14 +99,24 @@ class SimState:
         kw = {name: getattr(self, name).copy() for name in self.ARRAYS}
         return dataclasses.replace(self, params=dict(self.params), **kw)
 
+    @property
+    def neighbour_lists(self) -> bool:
+        return bool(self.ip[ev.IP_NBL]) if self.ip.shape[0] > ev.IP_NBL else False
+
     def synced(self) -> tuple[np.ndarray, np.ndarray]:
         """Positions (periodic images folded) and velocities of all particles at ``time``."""
-        return ev.positions_at(self.time, self.r, self.v, self.tp, self.fp[ev.FP_G],
+        r, v = ev.positions_at(self.time, self.r, self.v, self.tp, self.fp[ev.FP_G],
                                self.d - 1)
+        if self.neighbour_lists:
+            # Positions are folded at list rebuilds only: fold the copy here.
+            r = r - self.L[None, :] * np.floor(r / self.L[None, :])
+            r = np.where(r >= self.L[None, :], r - self.L[None, :], r)
+        return r, v
 
     def unwrapped(self) -> np.ndarray:
         """Positions at ``time`` with periodic crossings undone (for displacements)."""
-        r, _ = self.synced()
+        r, _ = ev.positions_at(self.time, self.r, self.v, self.tp, self.fp[ev.FP_G],
+                               self.d - 1)
         return r + self.img * self.L[None, :]
 
 
@@ -137,10 +152,17 @@ def make_state(
     nu0_coef: float = 0.0,
     collapse_ratio: float = 1e-7,
     lid_v: float | None = None,
+    neighbour_lists: bool | None = None,
+    shell: float = 0.5,
 ) -> SimState:
     """Validate the input, build cells and schedule the first events.
 
     ``lid_v`` makes the lid a sawtooth wall moving down at that speed.
+    ``neighbour_lists``: per-particle neighbour lists with a shell of ``shell`` sigma_max
+    (rebuilt when a particle leaves its shell) instead of cell crossings; only for fully
+    periodic boxes without gravity or walls.  ``None`` (default) uses them there when no
+    ``cell_width`` is given, d = 3, N <= 60,000, the packing fraction is >= 0.4 and the box
+    holds >= 3 list cells per side; the cell path is used otherwise.
     ``box`` holds the side lengths (for the vertical axis with a floor: the height of the
     cell grid, the top row of cells being open upward when there is no lid).
     """
@@ -180,9 +202,29 @@ def make_state(
         box[vd] = lid
     if cell_height is not None and lid is None and per[vd] == 0:
         box[vd] = cell_height
-    # Cells: width >= largest diameter so that colliding pairs are in neighbouring cells.
+    # Neighbour lists: periodic everywhere, free flights, no walls.
+    nb_ok = (bool(np.all(per == 1)) and gravity == 0 and floor == ev.FLOOR_NONE and lid is None
+             and wall_x is None and shell > 0)
+    dshell = shell * smax
+    cw_nb = (smax + dshell) * (1.0 + 1e-9)
+    if nb_ok:
+        nb_ok = bool(np.all(np.floor(box / max(cw_nb, cell_width or 0.0)) >= 3))
+    if neighbour_lists is None:
+        frac = float(np.sum(sig ** d)) * math.pi ** (d / 2) / math.gamma(d / 2 + 1) / 2 ** d
+        # Measured faster only for dense 3D systems (benchmarks/md/results.md): at lower
+        # density particles leave their shells about once per collision and the rebuilds
+        # cost more than the cheaper predictions save.
+        neighbour_lists = (nb_ok and cell_width is None and d == 3 and n <= 60_000
+                           and frac / float(np.prod(box)) >= 0.4)
+    elif neighbour_lists:
+        _check(nb_ok, "neighbour lists need a periodic box without gravity or walls, at "
+               f"least 3 cells of width sigma_max + shell = {cw_nb:g} per side, shell > 0")
+    # Cells: width >= largest diameter so that colliding pairs are in neighbouring cells
+    # (in neighbour-list mode: >= sigma_max + shell, cells by list centre).
     cw = smax if cell_width is None else float(cell_width)
     _check(cw >= smax, f"cell_width must be >= sigma_max = {smax}")
+    if neighbour_lists:
+        cw = max(cw, cw_nb)
     nc = np.empty(d, dtype=np.int64)
     w = np.empty(d)
     for k in range(d):
@@ -226,6 +268,7 @@ def make_state(
     ip[ev.IP_TC] = 1 if tc > 0 else 0
     ip[ev.IP_WINDOW] = max(20 * n, 200)
     ip[ev.IP_NHIST] = n_hist
+    ip[ev.IP_NBL] = 1 if neighbour_lists else 0
     fp = np.zeros(ev.FP_SIZE)
     fp[ev.FP_G] = gravity
     fp[ev.FP_VB] = v_b
@@ -239,6 +282,8 @@ def make_state(
     fp[ev.FP_AMP] = amp
     fp[ev.FP_OMEGA] = omega
     fp[ev.FP_VBTOP] = 0.0 if lid_v is None else lid_v
+    fp[ev.FP_SHELL] = dshell if neighbour_lists else 0.0
+    fp[ev.FP_SMAX] = smax
     acc = np.zeros(ev.AC_SIZE)
     acc[ev.AC_EKIN] = ev.kinetic_energy(v, m)
     st = SimState(
@@ -254,6 +299,15 @@ def make_state(
         hist_coll=np.zeros(max(n_hist, 1)), hist_diss=np.zeros(max(n_hist, 1)),
     )
     st.r0 = st.r.copy()
+    if neighbour_lists:
+        # Capacity: 1.25 times the mean count, rounded up to 8 (a small footprint is
+        # measurably faster); a full list makes the driver double it (:func:`grow_lists`).
+        ball = math.pi ** (d / 2) / math.gamma(d / 2 + 1) * (smax + dshell) ** d
+        cap = int(8 * math.ceil(1.25 * n / float(np.prod(box)) * ball / 8))
+        st.ctr = np.zeros((n, 4))  # centre | next particle in the centre's cell (float)
+        st.ctr[:, :d] = st.r
+        st.nbl = np.zeros((n, min(cap, n)), np.int32)
+        st.nbn = np.zeros(n, np.int64)
     ev.build_cells(st.r, st.cellc, st.cell, st.head, st.nxt, st.prv, st.w, st.nc)
     gap, i, j = ev.min_pair_gap_cells(st.r, st.sig, st.L, st.per, st.cellc, st.head, st.nxt,
                                       st.nc)
@@ -261,11 +315,22 @@ def make_state(
     if n >= 10_000:
         sort_particles(st)
     init_events(st)
+    while st.acc[ev.AC_NBOVER] != 0:
+        grow_lists(st)
     return st
+
+
+def grow_lists(st: SimState) -> None:
+    """Double the neighbour-list capacity, rebuild all lists and reschedule every event."""
+    n = st.n
+    st.nbl = np.zeros((n, min(2 * st.nbl.shape[1], n)), np.int32)
+    st.acc[ev.AC_NBOVER] = 0.0
+    init_events(st)
 
 
 PER_PARTICLE = ("r", "v", "tp", "img", "m", "sig", "sp", "cnt", "tlast", "evt", "evtype", "evp",
                 "evpc", "ct", "cp", "cpc", "cellc", "cell", "nxt", "prv", "r0")
+PER_PARTICLE_NB = ("ctr", "nbl", "nbn")
 
 
 def sort_particles(st: SimState) -> None:
@@ -278,8 +343,12 @@ def sort_particles(st: SimState) -> None:
     perm = np.argsort(st.cell, kind="stable")
     inv = np.empty_like(perm)
     inv[perm] = np.arange(st.n)
-    for name in PER_PARTICLE:
+    nb = st.neighbour_lists
+    for name in PER_PARTICLE + (PER_PARTICLE_NB if nb else ()):
         setattr(st, name, np.ascontiguousarray(getattr(st, name)[perm]))
+    if nb:
+        used = np.arange(st.nbl.shape[1])[None, :] < st.nbn[:, None]
+        st.nbl[used] = inv[st.nbl[used]].astype(np.int32)
     pair = st.evtype == ev.EV_PAIR
     st.evp[pair] = inv[st.evp[pair]]
     for name in ("cp", "nxt", "prv"):
@@ -289,6 +358,8 @@ def sort_particles(st: SimState) -> None:
     ok = st.head >= 0
     st.head[ok] = inv[st.head[ok]]
     st.hpos = np.ascontiguousarray(st.hpos[perm])
+    if nb:
+        st.ctr[:, 3] = st.nxt  # the cell-list mirror
     st.heap = np.ascontiguousarray(inv[st.heap])
 
 
@@ -316,7 +387,7 @@ def init_events(st: SimState) -> None:
     ev.init_events(p, st.cnt, st.evt, st.evtype, st.evp, st.evpc, st.ct, st.cp, st.cpc,
                    st.cellc, st.head, st.nxt, st.heap, st.hpos, st.hk, st.L, st.w, st.nc,
                    st.per,
-                   st.fp, st.ip, st.acc)
+                   st.fp, st.ip, st.acc, st.ctr, st.nbl, st.nbn)
     unpack(st, p)
 
 
@@ -328,7 +399,7 @@ def run_chunk(st: SimState, stop_pair: float, t_stop: float = np.inf) -> int:
         st.evpc, st.ct, st.cp, st.cpc, st.heap, st.hpos, st.hk, st.cellc, st.cell, st.head,
         st.nxt,
         st.prv, st.L, st.w, st.nc, st.per, st.fp, st.ip, st.acc, st.hist_coll, st.hist_diss,
-        float(stop_pair), float(t_stop)))
+        float(stop_pair), float(t_stop), st.ctr, st.nbl, st.nbn))
     unpack(st, p)
     return status
 
@@ -373,6 +444,9 @@ def run(
             if resort_every > 0:
                 stop = min(stop, (start // resort_every + 1) * resort_every)
             status = run_chunk(st, stop, t_stop)
+            while status == ev.STATUS_NBOVER:
+                grow_lists(st)
+                status = run_chunk(st, stop, t_stop)
             if bar is not None:
                 bar.update(int(st.acc[ev.AC_NPAIR] - start))
             if resort_every > 0 and st.acc[ev.AC_NPAIR] % resort_every == 0:

@@ -37,9 +37,10 @@ def enskog_rate(d: int, phi: float) -> float:
     return (4.0 if d == 3 else 2.0) * math.sqrt(math.pi) * n * chi_contact(d, phi)
 
 
-def bench(d: int, n: int, phi: float, n_coll: int, melt: float = 20.0) -> dict:
+def bench(d: int, n: int, phi: float, n_coll: int, melt: float = 20.0,
+          lists: bool | None = None) -> dict:
     t0 = time.perf_counter()
-    st = build_equilibrium(d=d, n=n, phi=phi, seed=7)
+    st = build_equilibrium(d=d, n=n, phi=phi, seed=7, neighbour_lists=lists)
     t_build = time.perf_counter() - t0
     run(st, n_collisions=int(melt * n), chunk=10**6)
     t1, c1 = st.time, st.n_pair
@@ -50,7 +51,9 @@ def bench(d: int, n: int, phi: float, n_coll: int, melt: float = 20.0) -> dict:
     dt = time.process_time() - t0
     wall = time.perf_counter() - w0
     rate = 2 * (st.n_pair - c1) / st.n / (st.time - t1)
-    return dict(d=d, n=n, phi=phi, collisions=n_coll, seconds=dt, mcoll_per_s=n_coll / dt / 1e6,
+    return dict(d=d, n=n, phi=phi, path="lists" if st.neighbour_lists else "cells",
+                forced="" if lists is None else " (forced)",
+                collisions=n_coll, seconds=dt, mcoll_per_s=n_coll / dt / 1e6,
                 ns_per_collision=dt / n_coll * 1e9, coll_rate=rate, wall_s=wall,
                 enskog_rate=enskog_rate(d, phi), build_s=t_build, min_gap=overlap_gap(st))
 
@@ -71,10 +74,13 @@ def compile_time() -> float:
 
 
 def main(large: bool = False) -> None:
-    cases = [(3, 32000, 0.30), (3, 32000, 0.45), (2, 32000, 0.30), (2, 32000, 0.60)]
+    # (d, N, phi, path): None = the automatic choice, True/False force lists/cells.
+    cases = [(3, 32000, 0.30, None), (3, 32000, 0.45, None), (3, 32000, 0.45, False),
+             (3, 32000, 0.30, True), (2, 32000, 0.30, None), (2, 32000, 0.60, None)]
     if large:
-        cases += [(3, 1000, 0.30), (3, 4000, 0.30), (3, 108000, 0.30), (3, 108000, 0.45)]
-    rows = [bench(d, n, phi, n_coll=3_000_000) for d, n, phi in cases]
+        cases += [(3, 1000, 0.30, None), (3, 4000, 0.30, None), (3, 108000, 0.30, None),
+                  (3, 108000, 0.45, None), (3, 108000, 0.45, True)]
+    rows = [bench(d, n, phi, n_coll=3_000_000, lists=nb) for d, n, phi, nb in cases]
     comp = compile_time()
     lscpu = subprocess.run(["lscpu"], capture_output=True, text=True).stdout.splitlines()[:14]
     out = dict(rows=rows, compile_s=comp, python=platform.python_version(),
@@ -89,16 +95,29 @@ def main(large: bool = False) -> None:
              "Rates are per CPU second of the benchmark process (`time.process_time`); the "
              "machine was shared with other jobs during the run, so they are lower bounds.",
              "",
-             "| d | N | phi | Mcoll/s | ns/coll | coll. rate per particle | Enskog | min gap |",
-             "|---|---|---|---|---|---|---|---|"]
+             "Path: `cells` = cell lists with cell-crossing events; `lists` = neighbour lists "
+             "with a 0.5 sigma shell, rebuilt when a particle leaves its shell (used by default "
+             "only for periodic, gravity-free 3D boxes with phi >= 0.4 and N <= 60,000, where "
+             "they were measured faster; rows marked forced show the other path).",
+             "",
+             "Before the 4-ary heap and the neighbour lists (same script, commit af919b3): "
+             "0.350 / 0.346 Mcoll/s at N = 32,000, phi = 0.30 / 0.45 (d = 3), 0.246 / 0.199 at "
+             "N = 108,000; 2D 0.431 / 0.626. Repeated runs on the shared machine scatter by "
+             "10-20%; compare rows of one run.",
+             "",
+             "| d | N | phi | path | Mcoll/s | ns/coll | coll. rate per particle | Enskog "
+             "| min gap |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
-        lines.append(f"| {r['d']} | {r['n']} | {r['phi']} | {r['mcoll_per_s']:.3f} | "
+        lines.append(f"| {r['d']} | {r['n']} | {r['phi']} | {r['path']}{r['forced']} | "
+                     f"{r['mcoll_per_s']:.3f} | "
                      f"{r['ns_per_collision']:.0f} | {r['coll_rate']:.3f} | "
                      f"{r['enskog_rate']:.3f} | {r['min_gap']:.1e} |")
     lines += ["", "Machine (`lscpu | head`):", "", "```", *lscpu, "```", ""]
     write_text_atomic(here / "results.md", "\n".join(lines))
     print("\n".join(lines))
-    scan = sorted((r for r in rows if r["d"] == 3 and r["phi"] == 0.30), key=lambda r: r["n"])
+    scan = sorted((r for r in rows if r["d"] == 3 and r["phi"] == 0.30 and r["path"] == "cells"),
+                  key=lambda r: r["n"])
     if len(scan) > 2:
         import matplotlib
 

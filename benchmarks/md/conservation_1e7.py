@@ -36,14 +36,16 @@ def check(d: int, n: int, phi: float, n_coll: int, seed: int) -> dict:
     e1 = ev.kinetic_energy(v, st.m)
     p1 = (st.m[:, None] * v).sum(0)
     scale = n * math.sqrt(2 * e0 / (d * n))
-    return dict(d=d, n=n, phi=phi, seed=seed, collisions=st.n_pair,
+    return dict(d=d, n=n, phi=phi, seed=seed,
+                path="lists" if st.neighbour_lists else "cells", collisions=st.n_pair,
                 energy_rel_drift=float(e1 / e0 - 1),
                 momentum_rel_drift=float(np.max(np.abs(p1 - p0)) / scale),
                 min_gap=overlap_gap(st), wall_time_s=wall)
 
 
 def main() -> None:
-    rows = [check(3, 4000, 0.30, 10_000_000, 1), check(2, 4000, 0.50, 10_000_000, 2)]
+    rows = [check(3, 4000, 0.30, 10_000_000, 1), check(2, 4000, 0.50, 10_000_000, 2),
+            check(3, 4000, 0.45, 10_000_000, 3)]  # the last one on neighbour lists
     out = dict(script="benchmarks/md/conservation_1e7.py", rows=rows,
                python=platform.python_version(), numba=numba.__version__,
                criteria="energy < 1e-10 relative, momentum < 1e-12 of N sqrt(mT), gap > -1e-9")
