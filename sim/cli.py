@@ -64,8 +64,10 @@ def md() -> None:
 @click.option("--d", "d", type=int, default=3, show_default=True, help="dimension, 2 or 3")
 @click.option("--alpha", type=float, default=0.9, show_default=True, help="restitution (0,1]")
 @click.option("--n", "n", type=int, default=2000, show_default=True, help="number of particles")
-@click.option("--phi", type=float, default=0.01, show_default=True, help="packing fraction")
-@click.option("--coll-per-particle", type=float, default=60.0, show_default=True)
+@click.option("--phi", "--packing", "phi", type=float, default=0.01, show_default=True,
+              help="packing fraction")
+@click.option("--coll-per-particle", "--collisions-per-particle", "coll_per_particle",
+              type=float, default=60.0, show_default=True)
 @click.option("--transient", type=float, default=5.0, show_default=True,
               help="collisions per particle discarded before the fits")
 @click.option("--tc", type=float, default=0.0, show_default=True,
