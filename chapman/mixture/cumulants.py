@@ -21,7 +21,7 @@ from dataclasses import dataclass
 import mpmath
 
 from chapman.collision import X1, X1_POST, X2
-from chapman.mixture.hcs import BinaryMixture, _bracket
+from chapman.mixture.hcs import BinaryMixture, _bracket, partial_temperatures
 from chapman.mixture.pair import PairMoments, sphere_area
 from chapman.sonine import RANK_SCALAR, X, sonine, sonine_index, substitute_x
 
@@ -93,12 +93,9 @@ def cumulant_hcs(mix: BinaryMixture, n: float = 1.0, temperature: float = 1.0) -
     """T1/T2 and the species cumulants c_1, c_2 in the linear truncation."""
     with mpmath.workdps(30):
         n, temp = mpmath.mpf(n), mpmath.mpf(temperature)
-        x1, x2 = mix.fraction(0), mix.fraction(1)
 
         def temps(log_gamma):
-            gamma = mpmath.exp(log_gamma)
-            t2 = temp / (x1 * gamma + x2)
-            return (gamma * t2, t2)
+            return partial_temperatures(mix, log_gamma, temp)
 
         def solve(log_gamma):
             zeta_rows, moment_rows = _equations(mix, temps(log_gamma), n)

@@ -125,16 +125,18 @@ def _temperature_ratio(mix: BinaryMixture, n: float, temperature: float) -> Mixt
     return MixtureHCS(float(t1 / t2), (float(t1 / temp), float(t2 / temp)), float(zeta))
 
 
+def partial_temperatures(mix: BinaryMixture, log_gamma, temperature) -> tuple:
+    """T1, T2 with T1/T2 = exp(log_gamma) and x1 T1 + x2 T2 = T."""
+    gamma = mpmath.exp(log_gamma)
+    t2 = mpmath.mpf(temperature) / (mix.fraction(0) * gamma + mix.fraction(1))
+    return (gamma * t2, t2)
+
+
 def hcs_state(mix: BinaryMixture, n, temperature) -> tuple[mpmath.mpf, mpmath.mpf, mpmath.mpf]:
     """Partial temperatures T1, T2 and the cooling rate, at the working precision."""
-    x1 = mix.fraction(0)
-    x2 = mix.fraction(1)
-    temp = mpmath.mpf(temperature)
 
     def temps(log_gamma):
-        gamma = mpmath.exp(log_gamma)
-        t2 = temp / (x1 * gamma + x2)
-        return (gamma * t2, t2)
+        return partial_temperatures(mix, log_gamma, temperature)
 
     def mismatch(log_gamma):
         z1, z2 = partial_cooling_rates(mix, temps(log_gamma), n)
