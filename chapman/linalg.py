@@ -57,7 +57,6 @@ class RationalFunction:
         return poly_value(self.num, alpha) / poly_value(self.den, alpha)
 
 
-ZERO = RationalFunction(fmpq_poly(0), fmpq_poly(1))
 ONE = RationalFunction(fmpq_poly(1), fmpq_poly(1))
 
 
@@ -108,6 +107,3 @@ def solve_exact(
                 rows[r] = [a - factor * b for a, b in zip(rows[r], rows[col], strict=True)]
     return [rows[i][n] for i in range(n)]
 
-
-def solve_numeric(matrix: mpmath.matrix, rhs: mpmath.matrix) -> mpmath.matrix:
-    return mpmath.lu_solve(matrix, rhs)

@@ -40,9 +40,6 @@ class ConvergenceWarning(UserWarning):
     """A Sonine sequence did not settle, or the truncated operator lost positivity."""
 
 
-def _frac(q) -> Fraction:
-    return Fraction(int(q.p), int(q.q))
-
 
 # ----------------------------------------------------------------------------- exact path
 def _series_exact(series: Series, a2: RationalFunction, a2_terms: str) -> RationalFunction:

@@ -41,7 +41,6 @@ from flint import fmpq, fmpq_poly
 from chapman.collision import (
     Series,
     linearized_operator_element,
-    series_add,
     tracer_operator_element,
 )
 from chapman.sonine import (
@@ -290,4 +289,4 @@ def series_terms(series: Series, a2_terms: str) -> Series:
     return series
 
 
-__all__ = ["PROBLEMS", "SHAPES", "SeriesMatrix", "SonineSystem", "series_terms", "series_add"]
+__all__ = ["PROBLEMS", "SHAPES", "SeriesMatrix", "SonineSystem", "series_terms"]
