@@ -9,7 +9,10 @@ Two routes, same numbers where both exist:
 * the generated fast code ``coeffs_generated.mono(d, order, weight)`` (orders 1..4, d = 2, 3),
   used when the registry has the entry;
 * the Sonine engine ``chapman.api.mono_result`` otherwise (any order), which also supplies
-  the convergence diagnostics.
+  the convergence diagnostics;
+* on request (``route="tail"``), the tail basis of ``chapman.tail`` (superposed Gaussians),
+  which converges at strong inelasticity where the Sonine sequences do not; there ``order``
+  is the number of trial functions per unknown (12 to 20 are practical, 5-40 s per alpha).
 
 For the generated route the convergence flag is computed the way the engine computes it: the
 relative change of eta*, kappa*, mu*, D* between orders N-1 and N must stay below 1e-2 (the
@@ -117,6 +120,13 @@ def _transport(d: int, alpha: float, order: int, weight: str, route: str) -> Tra
                          reasons=tuple(reasons), source="generated", **values)
     if route == "generated":
         raise ValueError(f"coeffs_generated has no entry d={d}, order={order}, weight={weight}")
+    if route == "tail":
+        from chapman.tail import tail_result
+
+        t = tail_result(d, alpha, order)
+        return Transport(d, alpha, order, weight, zeta=t["zeta"], kappa=t["kappa"], mu=t["mu"],
+                         eta=t["eta"], a2=t["a2"], D=t["D"], converged=bool(t["converged"]),
+                         reasons=tuple(t["reasons"]), source="tail")
     from chapman.api import mono_result
 
     with warnings.catch_warnings():
@@ -134,12 +144,17 @@ def transport(d: int, alpha: float, order: int = 1, weight: str = "maxwell",
     """Reduced coefficients (zeta*, kappa*, mu*, eta*, a2, D*) at one alpha.
 
     ``route``: "auto" (generated registry if it has the entry, else the engine), "generated"
-    (ValueError if absent) or "engine".  When the Sonine sequence has not converged an
+    (ValueError if absent), "engine", or "tail" (the tail basis, weight "maxwell" only).
+    When the Sonine sequence has not converged an
     ``UnreliableCoefficientsWarning`` is issued (unless ``warn`` is False) with the reasons.
     """
     check_inputs(d, alpha, order, weight)
-    if route not in ("auto", "generated", "engine"):
-        raise ValueError(f"route must be 'auto', 'generated' or 'engine', got {route!r}")
+    if route not in ("auto", "generated", "engine", "tail"):
+        raise ValueError(
+            f"route must be 'auto', 'generated', 'engine' or 'tail', got {route!r}"
+        )
+    if route == "tail" and weight != "maxwell":
+        raise ValueError("route='tail' uses the BDKS reference: weight must be 'maxwell'")
     tr = _transport(d, float(alpha), order, weight, route)
     if warn and not tr.converged:
         warnings.warn(unreliable_message(tr), UnreliableCoefficientsWarning, stacklevel=2)

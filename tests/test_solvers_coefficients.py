@@ -72,3 +72,15 @@ def test_bad_input_names_the_parameter(kwargs, name):
     args = {"d": 2, "alpha": 0.9, "order": 1, "weight": "maxwell", **kwargs}
     with pytest.raises(ValueError, match=name):
         transport(**args)
+
+
+def test_tail_route_agrees_with_sonine_where_both_converge():
+    # The tail basis (chapman.tail) and converged Sonine differ by ~1e-5 at alpha = 0.9
+    # (benchmarks/engine/results/tail.md, 12 functions: kappa* within 2.5e-4 relative).
+    from solvers.coefficients import transport
+
+    tail = transport(3, 0.9, order=12, route="tail", warn=False)
+    sonine = transport(3, 0.9, order=8, route="engine", warn=False)
+    assert tail.source == "tail"
+    for key, rel in (("eta", 1e-5), ("D", 1e-5), ("kappa", 5e-4), ("mu", 5e-4)):
+        assert getattr(tail, key) == pytest.approx(getattr(sonine, key), rel=rel), key
