@@ -1,6 +1,6 @@
 """Navier-Stokes coefficients for mono_d3_o1_hcs (generated code: do not edit).
 
-Generator: chapman 0.1.0 (chapman.codegen, format 1)
+Generator: chapman 0.1.0 (chapman.codegen, format 2)
 SymPy: 1.14.0
 Spec (as_dict):
     {
@@ -27,6 +27,8 @@ Every public function accepts a float or a numpy array of alpha in (0, 1].
 
 import numba
 import numpy as np
+
+from ._arith import _linear_product, _linear_product_dd
 
 SPEC = {
     "kind": "mono",
@@ -57,88 +59,6 @@ _F1_SH = (
 _F1_SL = (
     1.2537167179050217e-16,
 )
-
-
-@numba.njit(cache=True)
-def _two_sum(a, b):
-    """s + t == a + b exactly (Knuth's TwoSum)."""
-    s = a + b
-    z = s - a
-    t = (a - (s - z)) + (b - z)
-    return s, t
-
-
-@numba.njit(cache=True)
-def _two_prod(a, b):
-    """p + t == a * b exactly (Dekker's product; no FMA needed)."""
-    p = a * b
-    # 2**27 + 1 splits a 53-bit mantissa into two 26-bit halves.
-    c = 134217729.0 * a
-    a_hi = c - (c - a)
-    a_lo = a - a_hi
-    c = 134217729.0 * b
-    b_hi = c - (c - b)
-    b_lo = b - b_hi
-    t = ((a_hi * b_hi - p) + a_hi * b_lo + a_lo * b_hi) + a_lo * b_lo
-    return p, t
-
-
-@numba.njit(cache=True)
-def _horner_dd(hi, lo, e_hi, e_lo):
-    """Polynomial with coefficients hi + lo (highest degree first) at e_hi + e_lo.
-
-    Double-double Horner: each step r <- r * e + c keeps about 104 bits, so the result is
-    accurate to a few ulps even where double-precision Horner would cancel.
-    """
-    r_hi = hi[0]
-    r_lo = lo[0]
-    for i in range(1, len(hi)):
-        p, p_err = _two_prod(r_hi, e_hi)
-        p_err += r_hi * e_lo + r_lo * e_hi
-        s, s_err = _two_sum(p, hi[i])
-        s_err += p_err + lo[i]
-        r_hi = s + s_err
-        r_lo = s_err - (r_hi - s)
-    return r_hi + r_lo
-
-
-@numba.njit(cache=True)
-def _linear_product(s, e):
-    """prod(1 - s_j e) over the real roots 1/s_j of a factor."""
-    r = 1.0
-    for j in range(len(s)):
-        r *= 1.0 - s[j] * e
-    return r
-
-
-@numba.njit(cache=True)
-def _linear_product_dd(s_hi, s_lo, e_hi, e_lo):
-    """prod(1 - s_j e) for real roots 1/s_j in or near the alpha range.
-
-    1 - s_j e is formed in double-double (s_j and e both carry a low part), so the factor
-    keeps its relative accuracy next to its zero.
-    """
-    r = 1.0
-    for j in range(len(s_hi)):
-        p, p_err = _two_prod(s_hi[j], e_hi)
-        p_err += s_hi[j] * e_lo + s_lo[j] * e_hi
-        t, t_err = _two_sum(1.0, -p)
-        r *= t + (t_err - p_err)
-    return r
-
-
-@numba.njit(cache=True)
-def _quadratic_product(p, q, e):
-    """prod((1 - p_j e)^2 + (q_j e)^2) over complex root pairs 1/(p_j +- i q_j).
-
-    A sum of two squares: no cancellation, whatever the sign of the coefficients.
-    """
-    r = 1.0
-    for j in range(len(p)):
-        t = 1.0 - p[j] * e
-        v = q[j] * e
-        r *= t * t + v * v
-    return r
 
 
 @numba.njit(cache=True)

@@ -42,14 +42,15 @@ def generated(tmp_path_factory: pytest.TempPathFactory) -> Path:
     out = root / "refcoeffs"
     report = generate(None, out, first_sonine_expressions)
     assert sorted(report.files_written) == sorted(
-        [f"{name}.py" for name in default_spec_labels()] + ["__init__.py", "_registry.py"]
+        [f"{name}.py" for name in default_spec_labels()]
+        + ["__init__.py", "_arith.py", "_registry.py"]
     )
     return out
 
 
 def test_default_set_files_and_headers(generated: Path) -> None:
     names = sorted(p.name for p in generated.glob("*.py"))
-    assert len(names) == 16 + 2  # d 2,3 x weight maxwell,hcs x N 1..4, registry, init
+    assert len(names) == 16 + 3  # d 2,3 x weight maxwell,hcs x N 1..4, registry, init, _arith
     text = (generated / "mono_d3_o2_maxwell.py").read_text()
     header = ast.get_docstring(ast.parse(text))
     spec = MonoSpec(3, 2, "maxwell")
@@ -63,6 +64,9 @@ def test_default_set_files_and_headers(generated: Path) -> None:
     imports = {alias.name for node in ast.walk(tree) if isinstance(node, ast.Import)
                for alias in node.names}
     assert imports == {"numba", "numpy"}  # no SymPy (nor chapman) at run time
+    from_imports = {(node.level, node.module) for node in ast.walk(tree)
+                    if isinstance(node, ast.ImportFrom)}
+    assert from_imports <= {(1, "_arith")}  # only the generated runtime beside the module
     functions = {node.name for node in tree.body if isinstance(node, ast.FunctionDef)}
     assert set(first_sonine_expressions(spec)) <= functions
     assert "all_coefficients" in functions
@@ -206,7 +210,7 @@ def test_generation_is_byte_identical_across_hash_seeds(
         assert len(report["modules"]) == count
         outputs.append({p.name: p.read_bytes() for p in out.glob("*.py")})
     assert outputs[0] == outputs[1]
-    assert len(outputs[0]) == count + 2
+    assert len(outputs[0]) == count + 3  # modules, __init__, _registry, _arith
 
 
 def test_config_file_generation(tmp_path: Path) -> None:

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import keyword
+import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
@@ -40,13 +41,14 @@ __all__ = [
     "default_spec_labels",
     "module_name",
     "regenerate_command",
+    "render_arith",
     "render_init",
     "render_module",
     "render_registry",
 ]
 
 #: Bumped whenever the layout of the generated code changes (stated in every header).
-FORMAT_VERSION = 1
+FORMAT_VERSION = 2
 #: Line length of the generated code (the project's ruff configuration allows 100).
 WIDTH = 99
 
@@ -227,6 +229,11 @@ def _pack(values: Sequence[str], head: str) -> list[str]:
     lines.append(")")
     return lines
 
+
+#: Name of the shared runtime module written beside the generated modules.
+ARITH_MODULE = "_arith"
+#: Helpers a generated module may import from it (the others are used only inside it).
+ARITH_PUBLIC = ("_horner_dd", "_linear_product", "_linear_product_dd", "_quadratic_product")
 
 _HELPERS = '''
 
@@ -477,8 +484,6 @@ def render_module(
             "# first); _Fj_P/_Fj_Q complex and _Fj_S real inverse roots of the product form.",
         ]
         lines += constants
-    lines += _HELPERS.rstrip("\n").split("\n")
-
     # One CSE program over all coefficients (shared factors and shared sub-products).
     program = cse_program([_combination(decompositions[name], factor_index) for name in names])
     for k, name in enumerate(names):
@@ -530,7 +535,7 @@ def render_module(
         "            out[(k,) + index] = values[k]",
         "    return out",
     ]
-    text = "\n".join(lines) + "\n"
+    text = "\n".join(with_runtime_import(lines)) + "\n"
     counts = {mode: sum(m == mode for m in modes.values()) for mode in ("plain", "roots", "dd")}
     return ModuleSource(
         name=label,
@@ -622,6 +627,30 @@ def render_registry(entries: Sequence[Mapping[str, object]]) -> str:
     else:
         lines.append("ENTRIES = ()")
     return "\n".join(lines) + "\n"
+
+
+def render_arith() -> str:
+    """``_arith.py``: the double-double and product-form helpers the modules share."""
+    lines = [
+        '"""Exact-rounding helpers shared by the generated modules (generated code: do not edit).',
+        "",
+        "TwoSum/TwoProduct double-double arithmetic and the product forms used to evaluate the",
+        "factors of each coefficient (see chapman/codegen/rational.py).",
+        '"""',
+        "",
+        "import numba",
+    ]
+    return "\n".join(lines) + "\n" + _HELPERS
+
+
+def with_runtime_import(lines: list[str]) -> list[str]:
+    """Insert ``from ._arith import ...`` for the helpers the module body uses."""
+    body = "\n".join(lines)
+    used = [name for name in ARITH_PUBLIC if re.search(rf"\b{name}\(", body)]
+    if not used:
+        return lines
+    at = lines.index("import numpy as np") + 1
+    return lines[:at] + ["", f"from .{ARITH_MODULE} import {', '.join(used)}"] + lines[at:]
 
 
 def render_init() -> str:

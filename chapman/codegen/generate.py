@@ -26,12 +26,14 @@ import sympy
 
 from chapman.atomic import write_text_atomic
 from chapman.codegen.emitter import (
+    ARITH_MODULE,
     DEFAULT_DIMENSIONS,
     DEFAULT_ORDERS,
     DEFAULT_WEIGHTS,
     ModuleSource,
     default_spec_labels,
     module_name,
+    render_arith,
     render_init,
     render_module,
     render_registry,
@@ -244,6 +246,12 @@ def run_pure_python(text: str, name: str) -> dict[str, Any]:
     config.DISABLE_JIT = True
     try:
         namespace: dict[str, Any] = {"__name__": f"_chapman_codegen_check_{name}"}
+        # The shared runtime is imported relatively in a package; here it is run first in
+        # the same namespace and the import line dropped (same code, no package needed).
+        prefix = f"from .{ARITH_MODULE} import "
+        if any(line.startswith(prefix) for line in text.splitlines()):
+            exec(compile(render_arith(), "<generated _arith>", "exec"), namespace)  # noqa: S102
+            text = "\n".join(line for line in text.splitlines() if not line.startswith(prefix))
         exec(compile(text, f"<generated {name}>", "exec"), namespace)  # noqa: S102
     finally:
         config.DISABLE_JIT = previous
@@ -400,6 +408,7 @@ def generate(
         # Runs on failure too: the registry then lists exactly the complete modules on disk.
         for file_name, text in (
             ("_registry.py", render_registry(scan_registry(out))),
+            (f"{ARITH_MODULE}.py", render_arith()),
             ("__init__.py", render_init()),
         ):
             written = _write_if_changed(out / file_name, text)
