@@ -933,6 +933,33 @@ def nb_unlink(i, j, nbl, nbn):
 
 
 @kernel
+def _wrap(c, n):
+    """Cell index c (off by at most one cell) folded into 0 .. n - 1 (periodic axis)."""
+    if c < 0:
+        return c + n
+    if c >= n:
+        return c - n
+    return c
+
+
+@kernel
+def nb_prefetch_cells(i, ctr, cellc, head, nc, d):
+    """Prefetch the centre row of the first particle of each of the 3^d cells around i.
+
+    The cheap form of :func:`prefetch_cells` for the periodic list cells: no image shifts,
+    no open walls."""
+    lo2, hi2 = (-1, 2) if d == 3 else (0, 1)
+    for o2 in range(lo2, hi2):
+        c2 = _wrap(cellc[i, 2] + o2, nc[2]) if d == 3 else 0
+        for o1 in range(-1, 2):
+            base = nc[0] * (_wrap(cellc[i, 1] + o1, nc[1]) + nc[1] * c2)
+            for o0 in range(-1, 2):
+                j = head[base + _wrap(cellc[i, 0] + o0, nc[0])]
+                if j >= 0:
+                    prefetch(ctr, j)
+
+
+@kernel
 def nb_scan(i, ctr, P, nbl, nbn, cellc, head, L, nc, d, shell, only_greater, fp, acc):
     """Link i with every j (j > i if only_greater) whose centre is within sigma_ij + delta."""
     lo2, hi2 = (-1, 2) if d == 3 else (0, 1)
@@ -944,45 +971,63 @@ def nb_scan(i, ctr, P, nbl, nbn, cellc, head, L, nc, d, shell, only_greater, fp,
     rc = (0.5 * (P[i, 7] + fp[FP_SMAX]) + shell) * (1.0 + 1e-9)
     rc2 = rc * rc
     cap = nbl.shape[1]
+    # Box sides and the image test's half sides held in locals: the loop stores into the
+    # lists, after which every load from an array would otherwise be repeated.  A centre
+    # in an interior cell sees its 3^d cells without wrapping: its half sides are inf.
+    lx = L[0]
+    ly = L[1]
+    lz = L[2] if d == 3 else INF
+    hx = INF
+    hy = INF
+    hz = INF
+    ci0 = cellc[i, 0]
+    ci1 = cellc[i, 1]
+    ci2 = cellc[i, 2] if d == 3 else 1
+    n0 = nc[0]
+    n1 = nc[1]
+    n2 = nc[2] if d == 3 else 3
+    if (ci0 == 0 or ci0 == n0 - 1 or ci1 == 0 or ci1 == n1 - 1 or ci2 == 0
+            or ci2 == n2 - 1):
+        hx = 0.5 * lx
+        hy = 0.5 * ly
+        hz = 0.5 * lz
+    ni = nbn[i]
     for o2 in range(lo2, hi2):
-        if d == 3:
-            c2 = cellc[i, 2] + o2
-            if c2 < 0:
-                c2 += nc[2]
-            elif c2 >= nc[2]:
-                c2 -= nc[2]
-        else:
-            c2 = 0
+        c2 = _wrap(ci2 + o2, n2) if d == 3 else 0
         for o1 in range(-1, 2):
-            c1 = cellc[i, 1] + o1
-            if c1 < 0:
-                c1 += nc[1]
-            elif c1 >= nc[1]:
-                c1 -= nc[1]
-            base = nc[0] * (c1 + nc[1] * c2)
+            base = n0 * (_wrap(ci1 + o1, n1) + n1 * c2)
             for o0 in range(-1, 2):
-                c0 = cellc[i, 0] + o0
-                if c0 < 0:
-                    c0 += nc[0]
-                elif c0 >= nc[0]:
-                    c0 -= nc[0]
-                j = head[c0 + base]
+                j = head[base + _wrap(ci0 + o0, n0)]
                 while j >= 0:
                     # ctr[j, 3] mirrors nxt[j]: one row per candidate.
                     jn = int(ctr[j, 3])
                     if j != i and (j > i or not only_greater):
-                        dx = _mimage(c0i - ctr[j, 0], L[0])
-                        dy = _mimage(c1i - ctr[j, 1], L[1])
-                        dz = _mimage(c2i - ctr[j, 2], L[2]) if d == 3 else 0.0
+                        dx = c0i - ctr[j, 0]
+                        dy = c1i - ctr[j, 1]
+                        dz = c2i - ctr[j, 2]
+                        if dx > hx:
+                            dx -= lx
+                        elif dx < -hx:
+                            dx += lx
+                        if dy > hy:
+                            dy -= ly
+                        elif dy < -hy:
+                            dy += ly
+                        if dz > hz:
+                            dz -= lz
+                        elif dz < -hz:
+                            dz += lz
                         if dx * dx + dy * dy + dz * dz < rc2:
-                            if nbn[i] >= cap or nbn[j] >= cap:
+                            nj = nbn[j]
+                            if ni >= cap or nj >= cap:
                                 acc[AC_NBOVER] = 1.0  # lists are rebuilt larger
                             else:
-                                nbl[i, nbn[i]] = j
-                                nbn[i] += 1
-                                nbl[j, nbn[j]] = i
-                                nbn[j] += 1
+                                nbl[i, ni] = j
+                                ni += 1
+                                nbl[j, nj] = i
+                                nbn[j] = nj + 1
                     j = jn
+    nbn[i] = ni
 
 
 @kernel
@@ -1033,7 +1078,7 @@ def nb_rebuild(i, P, img, ctr, nbl, nbn, cellc, cell, head, nxt, prv, L, w, nc, 
         cell_insert(i, lin, head, nxt, prv, cell)
         ctr[i, 3] = nxt[i]
     # The rows of the cells' first particles (by centre) load in parallel before the walk.
-    prefetch_cells(i, ctr, cellc, head, ctr, L, nc, per, d)
+    nb_prefetch_cells(i, ctr, cellc, head, nc, d)
     nb_scan(i, ctr, P, nbl, nbn, cellc, head, L, nc, d, fp[FP_SHELL], False, fp, acc)
 
 

@@ -130,6 +130,14 @@ class SimState:
         return r + self.img * self.L[None, :]
 
 
+#: Packing fraction from which 3D periodic boxes use neighbour lists by default.  Measured
+#: (benchmarks/md/attempts.md, row 25; 3D elastic, shell 0.5 sigma): lists are 1.3x faster
+#: at phi = 0.30 for N = 1e4 and 3.2e4, 1.05x at 1.08e5, even at 1e6; cells are faster at
+#: phi = 0.25 (1.09x) and below (0.2: 1.2x, 0.1: 2.6x), where particles leave their shells
+#: more often than they collide and the rebuilds cost more than the shorter lists save.
+LIST_MIN_PACKING = 0.28
+
+
 def _check(cond: bool, msg: str) -> None:
     if not cond:
         raise ValueError(msg)
@@ -171,7 +179,8 @@ def make_state(
     ``neighbour_lists``: per-particle neighbour lists with a shell of ``shell`` sigma_max
     (rebuilt when a particle leaves its shell) instead of cell crossings; only for fully
     periodic boxes without gravity or walls.  ``None`` (default) uses them there when no
-    ``cell_width`` is given, d = 3, the packing fraction is >= 0.4 and the box
+    ``cell_width`` is given, d = 3, the packing fraction is >= ``LIST_MIN_PACKING``
+    and the box
     holds >= 3 list cells per side; the cell path is used otherwise.
     ``box`` holds the side lengths (for the vertical axis with a floor: the height of the
     cell grid, the top row of cells being open upward when there is no lid).
@@ -221,11 +230,8 @@ def make_state(
         nb_ok = bool(np.all(np.floor(box / max(cw_nb, cell_width or 0.0)) >= 3))
     if neighbour_lists is None:
         frac = float(np.sum(sig ** d)) * math.pi ** (d / 2) / math.gamma(d / 2 + 1) / 2 ** d
-        # Measured faster only for dense 3D systems (benchmarks/md/results.md): at lower
-        # density particles leave their shells about once per collision and the rebuilds
-        # cost more than the cheaper predictions save.
         neighbour_lists = (nb_ok and cell_width is None and d == 3
-                           and frac / float(np.prod(box)) >= 0.4)
+                           and frac / float(np.prod(box)) >= LIST_MIN_PACKING)
     elif neighbour_lists:
         _check(nb_ok, "neighbour lists need a periodic box without gravity or walls, at "
                f"least 3 cells of width sigma_max + shell = {cw_nb:g} per side, shell > 0")

@@ -88,7 +88,8 @@ def test_checkpoint_from_before_the_lists_loads(tmp_path) -> None:
     # list arrays) load, get a valid heap and run on.
     import h5py
 
-    st = build_equilibrium(d=3, n=300, phi=0.3, seed=1)
+    # (cells: there were no lists then)
+    st = build_equilibrium(d=3, n=300, phi=0.3, seed=1, neighbour_lists=False)
     run(st, n_collisions=3000)
     ck = tmp_path / "old.h5"
     save_checkpoint(st, ck)
