@@ -1,7 +1,6 @@
-"""Compiled right-hand side and Dormand–Prince 5(4) stepper of the Enskog segregation ODEs
-(``enskog.py``): the same tableau, error norm and step control as ``fast.py`` (whose
-stepper is specialised to the dilute right-hand side), with a tensor Chebyshev series in
-(c, phi) for the six fitted functions G5, G6, A, B, Fz, ln Z.
+"""Compiled right-hand side of the Enskog segregation ODEs (``enskog.py``), integrated by the
+Dormand–Prince 5(4) stepper of ``dopri.py`` (the one of the dilute ``fast.py``), with a
+tensor Chebyshev series in (c, phi) for the six fitted functions G5, G6, A, B, Fz, ln Z.
 
 State y = (eta, w, t, I_A, Zh, ln phi) against s = ln p-hat, with w = logit(1 - c),
 t = ln(T/(m0 g sigma_AB)), I_A the A content above, Zh the height quadrature
@@ -14,6 +13,8 @@ import math
 
 import numba
 import numpy as np
+
+from solvers.segregation.dopri import integrate
 
 NVAR = 6
 NKEY = 6  # G5, G6, A, B, Fz, lnZ
@@ -60,8 +61,10 @@ def _series(coef, x, y, tc, dtc, tp, dtp, v, vc, vp):
 
 
 @numba.njit(cache=True)
-def _rhs(s, y, coef, par, out, work):
-    """Returns False where phi leaves [0, phi_max] (outside the interpolant)."""
+def _rhs(s, y, args, out):
+    """dy/ds into ``out`` (args: coef, par, work); False where phi leaves [0, phi_max]
+    (outside the interpolant)."""
+    coef, par, work = args
     ma, mb, phi_max, va, vb = par[0], par[1], par[2], par[3], par[4]
     nc, nphi = coef.shape[0], coef.shape[1]
     tc = work[0, :nc]
@@ -111,105 +114,11 @@ def _rhs(s, y, coef, par, out, work):
 
 @numba.njit(cache=True)
 def dopri(s0, s1, y0, coef, par, rtol, atol, max_steps, save):
-    """As ``fast.dopri``; status 0 ok, 1 too many steps, 2 step underflow, 3 non-finite,
-    4 the volume fraction left the interpolant (phi > phi_max)."""
-    a21 = 1 / 5
-    a31, a32 = 3 / 40, 9 / 40
-    a41, a42, a43 = 44 / 45, -56 / 15, 32 / 9
-    a51, a52, a53, a54 = 19372 / 6561, -25360 / 2187, 64448 / 6561, -212 / 729
-    a61, a62, a63, a64, a65 = 9017 / 3168, -355 / 33, 46732 / 5247, 49 / 176, -5103 / 18656
-    b1, b3, b4, b5, b6 = 35 / 384, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84
-    e1, e3, e4, e5, e6, e7 = (71 / 57600, -71 / 16695, 71 / 1920, -17253 / 339200, 22 / 525,
-                              -1 / 40)
-    n = y0.shape[0]
-    ks = np.empty((7, n))
-    yt = np.empty(n)
-    yn = np.empty(n)
+    """Integrate from s0 to s1 with ``dopri.integrate``: (status, nfev, ts, ys, fs); status 0
+    ok, 1 too many steps, 2 step underflow, 3 non-finite, 4 the volume fraction left the
+    interpolant (phi > phi_max)."""
     work = np.empty((7, max(coef.shape[0], coef.shape[1], NKEY)))
-    cap = max_steps + 1 if save else 1
-    ts = np.empty(cap)
-    ys = np.empty((cap, n))
-    fs = np.empty((cap, n))
-    y = y0.copy()
-    s = s0
-    if not _rhs(s, y, coef, par, ks[0], work):
-        return 4, 1, ts[:1], ys[:1], fs[:1]
-    nfev = 1
-    h = min(0.01 * (s1 - s0), 0.05)
-    count = 0
-    if save:
-        ts[0] = s
-        ys[0] = y
-        fs[0] = ks[0]
-    steps = 0
-    cs = (0.0, 1 / 5, 3 / 10, 4 / 5, 8 / 9, 1.0)
-    while s < s1:
-        if steps >= max_steps:
-            return 1, nfev, ts[:count + 1], ys[:count + 1], fs[:count + 1]
-        if s + h > s1:
-            h = s1 - s
-        ok = True
-        for stage in range(1, 6):
-            for i in range(n):
-                if stage == 1:
-                    acc = a21 * ks[0, i]
-                elif stage == 2:
-                    acc = a31 * ks[0, i] + a32 * ks[1, i]
-                elif stage == 3:
-                    acc = a41 * ks[0, i] + a42 * ks[1, i] + a43 * ks[2, i]
-                elif stage == 4:
-                    acc = a51 * ks[0, i] + a52 * ks[1, i] + a53 * ks[2, i] + a54 * ks[3, i]
-                else:
-                    acc = (a61 * ks[0, i] + a62 * ks[1, i] + a63 * ks[2, i] + a64 * ks[3, i]
-                           + a65 * ks[4, i])
-                yt[i] = y[i] + h * acc
-            ok = ok and _rhs(s + cs[stage] * h, yt, coef, par, ks[stage], work)
-        for i in range(n):
-            yn[i] = y[i] + h * (b1 * ks[0, i] + b3 * ks[2, i] + b4 * ks[3, i] + b5 * ks[4, i]
-                                + b6 * ks[5, i])
-        ok = ok and _rhs(s + h, yn, coef, par, ks[6], work)
-        nfev += 6
-        if not ok:
-            # a stage stepped past phi_max: retry smaller; if the accepted state itself is
-            # there, the bed is denser than the interpolant covers
-            h *= 0.2
-            if h < 1e-10 * max(1.0, abs(s)):
-                return 4, nfev, ts[:count + 1], ys[:count + 1], fs[:count + 1]
-            continue
-        err = 0.0
-        for i in range(n):
-            sc = atol[i] + rtol * max(abs(y[i]), abs(yn[i]))
-            ei = h * (e1 * ks[0, i] + e3 * ks[2, i] + e4 * ks[3, i] + e5 * ks[4, i]
-                      + e6 * ks[5, i] + e7 * ks[6, i]) / sc
-            err += ei * ei
-        err = math.sqrt(err / n)
-        if not math.isfinite(err):
-            h *= 0.2
-            if h < 1e-14 * max(1.0, abs(s)):
-                return 3, nfev, ts[:count + 1], ys[:count + 1], fs[:count + 1]
-            continue
-        if err <= 1.0:
-            s = s + h
-            for i in range(n):
-                y[i] = yn[i]
-                ks[0, i] = ks[6, i]
-            steps += 1
-            if save:
-                count += 1
-                ts[count] = s
-                ys[count] = y
-                fs[count] = ks[0]
-            fac = 10.0 if err == 0 else min(10.0, 0.9 * err ** -0.2)
-        else:
-            fac = max(0.2, 0.9 * err ** -0.2)
-        h *= fac
-        if h < 1e-14 * max(1.0, abs(s)):
-            return 2, nfev, ts[:count + 1], ys[:count + 1], fs[:count + 1]
-    if not save:
-        ts[0] = s
-        ys[0] = y
-        fs[0] = ks[0]
-    return 0, nfev, ts[:count + 1], ys[:count + 1], fs[:count + 1]
+    return integrate(_rhs, s0, s1, y0, (coef, par, work), rtol, atol, max_steps, save)
 
 
 def run(coef: np.ndarray, par: np.ndarray, s0: float, s1: float, y0, rtol: float, atol,
