@@ -230,7 +230,7 @@ def test_spec_config_and_cli(tmp_path: Path) -> None:
     assert CliRunner().invoke(check_command, options).exit_code == 0
     bad = CliRunner().invoke(generate_command, [*options[:-3], "--chi", "nope", "--out",
                                                 str(out)])
-    assert bad.exit_code == 1 and "chi must be one of" in bad.output
+    assert bad.exit_code == 2 and "chi must be one of" in bad.output
 
 
 def test_generation_is_byte_identical_across_hash_seeds(tmp_path: Path) -> None:

@@ -141,7 +141,7 @@ def test_check_reports_stale_missing_and_extra(tmp_path: Path) -> None:
         "--dim", "2", "--dim", "3", "--order", "1", "--out", str(tmp_path),
         "--provider", PROVIDER, "--no-progress",
     ])
-    assert result.exit_code == 1
+    assert result.exit_code == 3  # a computation on valid input that fails (chapman.cli.common)
     for line in ("stale: mono_d2_o1_maxwell.py", "missing: mono_d3_o1_maxwell.py",
                  "extra: mono_d3_o7_hcs.py"):
         assert line in result.output
@@ -258,9 +258,9 @@ def test_bad_config_is_one_error_line(tmp_path: Path, case: str) -> None:
     config.write_text(text)
     result = CliRunner().invoke(generate_command, ["--config", str(config), "--out",
                                                    str(tmp_path / "o"), "--provider", PROVIDER])
-    assert result.exit_code == 1
+    assert result.exit_code == 2  # bad input, as in every command (chapman.cli.common)
     lines = result.output.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("Error: ") and message in lines[0], lines
+    assert len(lines) == 1 and lines[0].startswith("error: --config: ") and message in lines[0]
     assert "Traceback" not in result.output
     with pytest.raises(ValueError, match=message.replace("(", r"\(")):
         load_config(config)  # the Python API raises ValueError with the same message
@@ -269,19 +269,30 @@ def test_bad_config_is_one_error_line(tmp_path: Path, case: str) -> None:
 @pytest.mark.parametrize(
     ("args", "message"),
     [
-        (["--family", "poly", "--dim", "3", "--order", "1"], "unknown family 'poly'"),
+        (["--family", "poly", "--dim", "3", "--order", "1"],
+         "--family: must be one of mono, mixture, enskog, got 'poly'"),
         (["--dim", "3", "--order", "1", "--weight", "heavy"], "weight must be one of"),
-        (["--dim", "3", "--order", "0"], "order must be an integer >= 1"),
-        (["--dim", "4", "--order", "1"], "d must be 2"),
+        (["--dim", "3", "--order", "0"], "--order: must be in 1..8"),
+        (["--dim", "3", "--order", "9"], "--order: must be in 1..8"),
+        (["--dim", "4", "--order", "1"], "--d: must be 2"),
         (["--order", "1"], "--dim and --order are required"),
+        (["--dim", "3", "--order", "1", "--hcs-truncation", "cubic"],
+         "--hcs-truncation: hcs_truncation must be one of"),
+        (["--family", "mixture", "--dim", "3", "--order", "1", "--chi", "henderson"],
+         "--chi: not an option of family 'mixture'"),
+        (["--dim", "3", "--order", "1", "--provider", "no_such_module:f"],
+         "--provider: cannot import"),
     ],
 )
-def test_bad_options_are_one_error_line(tmp_path: Path, args: list[str], message: str) -> None:
-    result = CliRunner().invoke(generate_command, [*args, "--out", str(tmp_path),
-                                                   "--provider", PROVIDER])
-    assert result.exit_code == 1
+@pytest.mark.parametrize("command", [generate_command, check_command])
+def test_bad_options_are_one_error_line(tmp_path: Path, args: list[str], message: str,
+                                        command) -> None:
+    # the provider given last wins over the default one
+    result = CliRunner().invoke(command, ["--provider", PROVIDER, *args, "--out",
+                                          str(tmp_path)])
+    assert result.exit_code == 2  # bad input, as in every command (chapman.cli.common)
     lines = result.output.strip().splitlines()
-    assert len(lines) == 1 and message in lines[0], lines
+    assert len(lines) == 1 and lines[0].startswith("error: ") and message in lines[0], lines
 
 
 def test_unwritable_output_is_one_error_line(tmp_path: Path) -> None:
@@ -290,7 +301,7 @@ def test_unwritable_output_is_one_error_line(tmp_path: Path) -> None:
     for out in (blocker, blocker / "sub"):
         result = CliRunner().invoke(generate_command, ["--dim", "3", "--order", "1", "--out",
                                                        str(out), "--provider", PROVIDER])
-        assert result.exit_code == 1
+        assert result.exit_code == 2
         lines = result.output.strip().splitlines()
         assert len(lines) == 1 and str(blocker) in lines[0], lines
         with pytest.raises(ValueError, match="output"):

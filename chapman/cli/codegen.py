@@ -1,8 +1,9 @@
 """``chapman generate`` and ``chapman check``: write the numba modules, prove them fresh.
 
-Bad input (unknown family or weight, order 0, malformed TOML, unknown TOML key, output
-folder not writable) gives one ``error: ...`` line on stderr, never a traceback: the
-Python API raises ValueError with the same message.
+Bad input (unknown family or weight, order 0 or above the cap, malformed TOML, unknown TOML
+key, output folder not writable) gives one ``error: ...`` line on stderr naming the option,
+exit status 2 (as every command: ``chapman.cli.common``), never a traceback: the Python API
+raises ValueError with the same message. ``check`` on out-of-date files exits 3.
 """
 
 from __future__ import annotations
@@ -13,7 +14,7 @@ from typing import TYPE_CHECKING, Any
 
 import click
 
-from chapman.cli.common import HandledCommand, echo_json
+from chapman.cli.common import ComputationFailed, Failure, HandledCommand, echo_json
 from chapman.cli.engine import DERIVE_MAX_ORDER
 from chapman.names import MONO_COEFFICIENTS
 
@@ -83,17 +84,24 @@ Unknown keys are errors.
 def _resolve_provider(reference: str | None) -> Provider:
     from chapman.codegen.generate import default_provider, load_provider
 
-    return load_provider(reference) if reference else default_provider()
+    if not reference:
+        return default_provider()
+    try:
+        return load_provider(reference)
+    except ValueError as err:  # the message names the module or function, not the option
+        raise ValueError(f"--provider: {err}") from None
 
 
 def _select_specs(
     config: str | None, options: dict[str, Any]
 ) -> list[MonoSpec | MixtureSpec] | None:
     """None for the default set, else the specs of --config or of the spec options."""
-    from chapman.codegen.config import load_config, specs_from_options
+    from chapman.codegen.config import FAMILIES, load_config, specs_from_options
 
     given = {key: value for key, value in options.items() if value}
     family = given.pop("family", None)
+    if family is not None and family not in FAMILIES:
+        raise ValueError(f"--family: must be one of {', '.join(FAMILIES)}, got {family!r}")
     if config is not None:
         if given or family:
             raise ValueError("use either --config or the spec options (--dim, --order, ...)")
@@ -105,11 +113,38 @@ def _select_specs(
         return None
     if "d" not in given or "order" not in given:
         raise ValueError("--dim and --order are required when choosing specs by options")
-    if any(isinstance(n, int) and n > DERIVE_MAX_ORDER for n in given["order"]):
+    if any(d not in (2, 3) for d in given["d"]):
+        raise ValueError(f"--d: must be 2 (hard disks) or 3 (hard spheres), got "
+                         f"{[d for d in given['d'] if d not in (2, 3)][0]}")
+    bad = [n for n in given["order"] if not 1 <= n <= DERIVE_MAX_ORDER]
+    if bad:
         # each module is an exact derivation: the cap of `derive` (its cost grows fast)
-        raise ValueError(f"--order: at most {DERIVE_MAX_ORDER} (the exact derivation behind "
-                         f"each module grows fast), got {max(given['order'])}")
+        raise ValueError(f"--order: must be in 1..{DERIVE_MAX_ORDER} (the exact derivation "
+                         f"behind each module grows fast), got {bad[0]}")
+    _check_family_options(family or "mono", given)
     return specs_from_options(family or "mono", **given)
+
+
+def _check_family_options(family: str, given: dict[str, Any]) -> None:
+    """An option the family has no key for is named as the option (the library names the
+    key)."""
+    from chapman.codegen.config import ENSKOG_KEYS, MIXTURE_KEYS, MONO_KEYS
+
+    keys = {"mono": MONO_KEYS, "mixture": MIXTURE_KEYS, "enskog": ENSKOG_KEYS}[family]
+    for key in given:
+        if key not in keys:
+            allowed = ", ".join(f"--{k.replace('_', '-')}" for k in keys
+                                if k != "a2_terms")  # a2_terms: TOML only
+            raise ValueError(f"--{key.replace('_', '-')}: not an option of family "
+                             f"{family!r} (its options: {allowed})")
+
+
+def _prepare(config: str | None, options: dict[str, Any], out: str | None,
+             provider: str | None) -> tuple[list[MonoSpec | MixtureSpec] | None, Provider]:
+    """The checked inputs of generate and check: the specs (None: the default set) and the
+    provider; a ValueError names the option."""
+    _check_out(out)
+    return _select_specs(config, options), _resolve_provider(provider)
 
 
 def _check_out(out: str | None) -> None:
@@ -198,21 +233,14 @@ def generate_command(
 
     options = {"family": family, "d": d, "order": order, "weight": weight,
                "hcs_cumulants": hcs_cumulants, "hcs_truncation": hcs_truncation, "chi": chi}
+    specs, chosen = _prepare(config, options, out, provider)
     try:
-        _check_out(out)
-        specs = _select_specs(config, options)
-        report = generate(
-            specs,
-            Path(out) if out else None,
-            _resolve_provider(provider),
-            progress=sys.stderr.isatty() if progress is None else progress,
-            probe_alpha=probe_alpha,
-        )
+        report = generate(specs, Path(out) if out else None, chosen,
+                          progress=sys.stderr.isatty() if progress is None else progress,
+                          probe_alpha=probe_alpha)
         tail = _tail_modules(specs, out, write=True)
-    except ValueError as exc:
-        raise click.ClickException(str(exc)) from None
-    except OSError as exc:
-        raise click.ClickException(f"cannot write generated files: {exc}") from None
+    except OSError as exc:  # a ValueError goes to the one handler (exit 2, option named)
+        raise Failure(f"--out: cannot write generated files: {exc}") from None
     if as_json:
         echo_json({**report.as_dict(), "tail_written": tail})
     else:
@@ -257,7 +285,7 @@ def check_command(
 
     Regenerates into a temporary folder and compares bytes with the committed
     coeffs_generated/ (or --out DIR, with the same spec options as `generate`).  Exits
-    with status 1 naming each stale, missing or extra file.
+    with status 3 naming each stale, missing or extra file (bad input: status 2).
     """
     import time
 
@@ -266,18 +294,10 @@ def check_command(
     start = time.perf_counter()
     options = {"family": family, "d": d, "order": order, "weight": weight,
                "hcs_cumulants": hcs_cumulants, "hcs_truncation": hcs_truncation, "chi": chi}
-    try:
-        _check_out(out)
-        specs = _select_specs(config, options)
-        report = check(
-            specs,
-            Path(out) if out else None,
-            _resolve_provider(provider),
-            progress=sys.stderr.isatty() if progress is None else progress,
-        )
-        tail = _tail_modules(specs, out, write=False)
-    except ValueError as exc:
-        raise click.ClickException(str(exc)) from None
+    specs, chosen = _prepare(config, options, out, provider)
+    report = check(specs, Path(out) if out else None, chosen,
+                   progress=sys.stderr.isatty() if progress is None else progress)
+    tail = _tail_modules(specs, out, write=False)
     if as_json:
         echo_json({"ok": report.ok and not tail, "out_dir": str(report.out_dir),
                    "stale": report.stale, "missing": report.missing, "extra": report.extra,
@@ -290,7 +310,7 @@ def check_command(
         click.echo(problem, err=True)
     default = specs is None and out is None
     hint = "chapman generate" if default else "chapman generate with the same options"
-    raise click.ClickException(
+    raise ComputationFailed(
         f"{len(report.problems()) + len(tail)} generated file(s) out of date in "
         f"{report.out_dir}; "
         f"run `{hint}` and commit the result"
