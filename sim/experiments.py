@@ -20,8 +20,10 @@ from sim.io import check_signature, load_checkpoint, load_extra, save_checkpoint
 from sim.observables import (
     HCSSeries,
     Profiles,
+    block_samples_needed,
     chi_contact,
     hcs_analysis,
+    samples_after_transient,
     shear_length,
     temperature,
 )
@@ -203,6 +205,19 @@ def remove_drift(st: SimState, tolerance: float = DRIFT_TOLERANCE) -> bool:
     return True
 
 
+def _check_run_length(series: HCSSeries, coll_per_particle: float, transient: float,
+                      samples_per_coll: float, n_blocks: int) -> None:
+    """A run too short for the block analysis names the parameter to raise (the analysis
+    itself only knows its series)."""
+    kept, need = samples_after_transient(series, transient), block_samples_needed(n_blocks)
+    if kept < need:
+        raise ValueError(
+            f"coll_per_particle = {coll_per_particle:g} leaves {kept} samples after the "
+            f"transient of {transient:g} collisions per particle; the block analysis needs "
+            f"{need}: raise coll_per_particle to {transient + need / samples_per_coll:g} or "
+            "more (or lower the transient)")
+
+
 def run_hcs(d: int = 3, alpha: float = 0.9, n: int = 2000, phi: float = 0.01,
             coll_per_particle: float = 60.0, samples_per_coll: float = 2.0,
             transient: float = 5.0, seed: int = 0, n_blocks: int = 10, tc: float = 0.0,
@@ -247,6 +262,7 @@ def run_hcs(d: int = 3, alpha: float = 0.9, n: int = 2000, phi: float = 0.01,
     if remaining > 0:
         run(st, n_collisions=remaining, chunk=every, callback=cb, progress=progress)
     elapsed = time.perf_counter() - t_run
+    _check_run_length(series, coll_per_particle, transient, samples_per_coll, n_blocks)
     res = hcs_analysis(series, st.d, st.params["density"], transient=transient,
                        n_blocks=n_blocks)
     chi = chi_contact(st.d, st.params["phi"])

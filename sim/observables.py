@@ -103,6 +103,18 @@ def block_mean(x: np.ndarray, n_blocks: int) -> tuple[float, float]:
     return float(blocks.mean()), float(blocks.std(ddof=1) / math.sqrt(nb))
 
 
+def block_samples_needed(n_blocks: int) -> int:
+    """Samples after the transient that :func:`hcs_analysis` needs: two per block (a slope
+    each) and one more."""
+    return 2 * n_blocks + 1
+
+
+def samples_after_transient(series: HCSSeries, transient: float) -> int:
+    """Samples of ``series`` taken at or after ``transient`` collisions per particle (the ones
+    :func:`hcs_analysis` keeps)."""
+    return int((np.asarray(series.coll_per_particle) >= transient).sum())
+
+
 def hcs_analysis(series: HCSSeries, d: int, density: float, m: float = 1.0,
                  sigma: float = 1.0, transient: float = 5.0, n_blocks: int = 10) -> dict:
     """zeta*, a2 and D* of an HCS series, each with a block-average error.
@@ -113,8 +125,11 @@ def hcs_analysis(series: HCSSeries, d: int, density: float, m: float = 1.0,
     """
     a = series.arrays()
     keep = a["coll_per_particle"] >= transient
-    if keep.sum() < 2 * n_blocks + 1:
-        raise ValueError("too few samples after the transient for the block analysis")
+    kept, need = samples_after_transient(series, transient), block_samples_needed(n_blocks)
+    if kept < need:
+        raise ValueError(f"too few samples after the transient for the block analysis: {kept} "
+                         f"after {transient:g} collisions per particle, {need} needed (a "
+                         "longer run or a shorter transient)")
     s = a["s"][keep]
     lt = np.log(a["T"][keep])
     msd = a["msd"][keep]
