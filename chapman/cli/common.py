@@ -103,10 +103,8 @@ class DataFile(OutputFile):
     def convert(self, value: Any, param: click.Parameter | None, ctx: click.Context | None
                 ) -> str:
         path = super().convert(value, param, ctx)
-        if Path(path).is_file() and not _is_format(path, self.kind):
-            self.fail(f"{path!r} is not a valid {self.kind} file (corrupt or of another "
-                      "kind); remove it or give another path", param, ctx)
-        return path
+        return _require_format(self, path, self.kind, param, ctx,
+                               " (corrupt or of another kind); remove it or give another path")
 
 
 class InputFile(click.Path):
@@ -120,10 +118,18 @@ class InputFile(click.Path):
     def convert(self, value: Any, param: click.Parameter | None, ctx: click.Context | None
                 ) -> str:
         path = str(super().convert(value, param, ctx))
-        if Path(path).is_file() and not _is_format(path, self.kind):  # missing: the command
-            # says how to make the file
-            self.fail(f"{path!r} is not a valid {self.kind} file", param, ctx)
-        return path
+        return _require_format(self, path, self.kind, param, ctx)  # missing: the command
+        # says how to make the file
+
+
+def _require_format(ptype: click.ParamType, path: str, kind: str,
+                    param: click.Parameter | None, ctx: click.Context | None,
+                    remedy: str = "") -> str:
+    """``path``, if it is not an existing file of another format than ``kind`` (else one
+    error naming the option, with ``remedy`` appended)."""
+    if Path(path).is_file() and not _is_format(path, kind):
+        ptype.fail(f"{path!r} is not a valid {kind} file{remedy}", param, ctx)
+    return path
 
 
 def _is_format(path: str, kind: str) -> bool:
