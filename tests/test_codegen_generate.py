@@ -303,7 +303,8 @@ def test_unwritable_output_is_one_error_line(tmp_path: Path) -> None:
                                                        str(out), "--provider", PROVIDER])
         assert result.exit_code == 2
         lines = result.output.strip().splitlines()
-        assert len(lines) == 1 and str(blocker) in lines[0], lines
+        assert len(lines) == 1 and lines[0].startswith("error: --out: "), lines
+        assert str(blocker) in lines[0], lines
         with pytest.raises(ValueError, match="output"):
             generate([MonoSpec(3, 1)], out, first_sonine_expressions)
 

@@ -149,6 +149,8 @@ def _prepare(config: str | None, options: dict[str, Any], out: str | None,
 
 def _check_out(out: str | None) -> None:
     """--out DIR may be a new folder, but not a chain of them (no folders made from a typo)."""
+    if out is not None and Path(out).exists() and not Path(out).is_dir():
+        raise ValueError(f"--out: {out!r} exists and is not a folder")
     if out is not None and not Path(out).exists() and not Path(out).resolve().parent.is_dir():
         raise ValueError(f"--out: folder {str(Path(out).resolve().parent)!r} (holding "
                          f"{out!r}) does not exist")
