@@ -18,8 +18,8 @@ wrappers keep the old stepper.
 
 Arithmetic: stage times s + c_i h and stage states y + h (sum_j a_ij k_j), as in scipy (and
 as the Enskog stepper was); the dilute one had written h/5 and (h a_21) k_1, so its results
-moved in the last bits (outputs by ~1e-8 relative, far inside its rtol; the move itself is
-documented in the commit that made this module).
+moved in the last bits when this module replaced it (c_floor, c_min, eta_floor by ~1e-15
+relative; the position of the flat minimum of c, p_hat_at_c_min, by ~1e-8; rtol 1e-6).
 """
 
 from __future__ import annotations
