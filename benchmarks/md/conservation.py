@@ -7,7 +7,8 @@ the worst value over all checks.  m = sigma = k_B T = 1, N = 4000.
 
 Progress is checkpointed (``sim.io.save_checkpoint``, bit-exact state plus the running
 extremes) every ``--checkpoint-every`` collisions in ``--checkpoint-dir``; a re-run with
-the same options resumes each case where it stopped and skips finished ones.
+the same options resumes each case where it stopped and skips finished ones (delete the
+folder to start afresh).
 
 Usage (from the repository root):
     PYTHONPATH=. nice -n 19 python benchmarks/md/conservation.py --collisions 1e8
