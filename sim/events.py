@@ -1359,29 +1359,28 @@ def run_events(P, img, m, sp, alpha, cnt, tlast, evt, evtype, evp, evpc, ct, cp,
                 prefetch_cells(j, P, cellc, head, nxt, L, nc, per, d)
             advance(i, tev, P, d, g, vd)
             advance(j, tev, P, d, g, vd)
+            # The impulse along r_ij = r_i - r_j (minimum image) is written with r_ij
+            # itself and bij = g . r_ij, dp_i = -(1 + a) mu (bij / r^2) r_ij: no unit normal, whose
+            # rounded length (r / sqrt(r^2) squared is 1 + 1e-16 on average) made elastic
+            # runs gain energy linearly, 8e-13 of E per 1e7 collisions (conservation.md).
             dr2 = 0.0
-            gn = 0.0
-            nx0 = 0.0
-            nx1 = 0.0
-            nx2 = 0.0
+            dx0 = 0.0
+            dx1 = 0.0
+            dx2 = 0.0
             for k in range(d):
                 dx = P[i, k] - P[j, k]
                 if per[k] != 0:
                     dx -= L[k] * np.rint(dx / L[k])
                 if k == 0:
-                    nx0 = dx
+                    dx0 = dx
                 elif k == 1:
-                    nx1 = dx
+                    dx1 = dx
                 else:
-                    nx2 = dx
+                    dx2 = dx
                 dr2 += dx * dx
-            inv = 1.0 / np.sqrt(dr2)
-            nx0 *= inv
-            nx1 *= inv
-            nx2 *= inv
-            gn = (P[i, 3] - P[j, 3]) * nx0 + (P[i, 4] - P[j, 4]) * nx1
+            bij = (P[i, 3] - P[j, 3]) * dx0 + (P[i, 4] - P[j, 4]) * dx1
             if d == 3:
-                gn += (P[i, 5] - P[j, 5]) * nx2
+                bij += (P[i, 5] - P[j, 5]) * dx2
             a = alpha[sp[i], sp[j]]
             if tc_on and (tev - tlast[i] < tcm or tev - tlast[j] < tcm):
                 a = 1.0
@@ -1389,21 +1388,23 @@ def run_events(P, img, m, sp, alpha, cnt, tlast, evt, evtype, evp, evpc, ct, cp,
             mi = m[i]
             mj = m[j]
             mu = mi * mj / (mi + mj)
-            if gn < 0.0:
-                imp = (1.0 + a) * mu * gn  # impulse magnitude along n (negative)
-                ci = imp / mi
-                cj = imp / mj
-                P[i, 3] -= ci * nx0
-                P[i, 4] -= ci * nx1
-                P[j, 3] += cj * nx0
-                P[j, 4] += cj * nx1
+            if bij < 0.0:
+                sij = bij / dr2
+                kr = (1.0 + a) * mu * sij  # dp_i = -kr r_ij
+                ci = kr / mi
+                cj = kr / mj
+                P[i, 3] -= ci * dx0
+                P[i, 4] -= ci * dx1
+                P[j, 3] += cj * dx0
+                P[j, 4] += cj * dx1
                 if d == 3:
-                    P[i, 5] -= ci * nx2
-                    P[j, 5] += cj * nx2
+                    P[i, 5] -= ci * dx2
+                    P[j, 5] += cj * dx2
                 if flux != 0:
-                    collision_flux(i, j, P, m, nx0, nx1, nx2, np.sqrt(dr2), imp, ci, cj, d,
-                                   flux, acc, ndof)
-                de = 0.5 * mu * (1.0 - a * a) * gn * gn
+                    dist = np.sqrt(dr2)
+                    collision_flux(i, j, P, m, dx0 / dist, dx1 / dist, dx2 / dist, dist,
+                                   kr * dist, ci * dist, cj * dist, d, flux, acc, ndof)
+                de = 0.5 * mu * (1.0 - a * a) * bij * sij  # mu (1 - a^2) g_n^2 / 2
                 acc[AC_EDISS] += de
                 acc[AC_EKIN] -= de
                 if nhist > 0:

@@ -39,7 +39,9 @@ from sim.state import SimState, overlap_gap, run
 
 HERE = Path(__file__).parent
 N = 4000
-# name -> (d, phi, seed); 3d-0.45 runs on neighbour lists (the automatic choice there)
+# name -> (d, phi, seed); 3D boxes from phi 0.28 run on neighbour lists by default (3d-0.45),
+# 3d-0.30 is kept on the cell path (``CELLS``) so that both 3D paths are checked.
+CELLS = ("3d-0.30",)
 CASES: dict[str, tuple[int, float, int]] = {
     "3d-0.30": (3, 0.30, 1), "3d-0.45": (3, 0.45, 3), "2d-0.50": (2, 0.50, 2)}
 CRITERIA = "energy < 1e-10 relative, momentum < 1e-12 of N sqrt(mT), gap > -1e-9"
@@ -95,8 +97,9 @@ def measure(st: SimState) -> tuple[float, np.ndarray, float]:
     return float(ev.kinetic_energy(v, st.m)), (st.m[:, None] * v).sum(0), overlap_gap(st)
 
 
-def start(d: int, phi: float, seed: int) -> tuple[SimState, dict[str, Any]]:
-    st = build_equilibrium(d=d, n=N, phi=phi, seed=seed)
+def start(d: int, phi: float, seed: int, cells: bool) -> tuple[SimState, dict[str, Any]]:
+    st = build_equilibrium(d=d, n=N, phi=phi, seed=seed,
+                           neighbour_lists=False if cells else None)
     e0, p0, gap = measure(st)
     extra = dict(e0=e0, p0=p0, max_abs_energy=0.0, max_momentum=0.0, min_gap=gap,
                  n_checks=0, wall=0.0, cpu=0.0)
@@ -122,7 +125,7 @@ def run_case(name: str, n_coll: int, check_every: int, ckpt_every: int,
         extra = {k: (float(v) if v.ndim == 0 else v) for k, v in load_extra(ckpt).items()}
         print(f"{name}: resumed at {st.n_pair} collisions", file=sys.stderr)
     else:
-        st, extra = start(d, phi, seed)
+        st, extra = start(d, phi, seed, name in CELLS)
     scale = N * math.sqrt(2 * extra["e0"] / (d * N))  # N sqrt(m T)
     load0 = os.getloadavg()
     while st.n_pair < n_coll:
