@@ -8,7 +8,7 @@ round), so that a change of machine load hits every N alike.  CPU time per pair 
 every timed run is recorded.
 
 Usage: PYTHONPATH=. python benchmarks/md/n_scaling_alt.py [--ns 1e4,1e5,1e6] [--rounds 3]
-       [--collisions 1e6] [--phi 0.3] [--tag NAME] [--force]
+       [--collisions 1e6] [--phi 0.3] [--path auto|cells|lists] [--tag NAME] [--force]
 Writes benchmarks/md/n_scaling_alt_<tag>.json and prints one JSON line per timed run.
 """
 
@@ -43,6 +43,8 @@ def main() -> None:
     ap.add_argument("--phi", type=float, default=0.30)
     ap.add_argument("--rounds", type=int, default=3)
     ap.add_argument("--collisions", type=float, default=1e6)
+    ap.add_argument("--path", choices=("auto", "cells", "lists"), default="auto",
+                    help="auto: the default choice of sim.state.make_state")
     ap.add_argument("--tag", default="now")
     ap.add_argument("--force", action="store_true")
     a = ap.parse_args()
@@ -51,10 +53,11 @@ def main() -> None:
         print(f"{path} exists (use --force to overwrite)", file=sys.stderr)
         sys.exit(2)
     ns = [int(float(x)) for x in a.ns.split(",")]
-    run(build_equilibrium(d=3, n=1000, phi=a.phi, seed=1), n_collisions=1000)  # compile
+    kw = {} if a.path == "auto" else dict(neighbour_lists=a.path == "lists")
+    run(build_equilibrium(d=3, n=1000, phi=a.phi, seed=1, **kw), n_collisions=1000)  # compile
     states = {}
     for n in ns:
-        st = build_equilibrium(d=3, n=n, phi=a.phi, seed=7)
+        st = build_equilibrium(d=3, n=n, phi=a.phi, seed=7, **kw)
         run(st, n_collisions=5 * n, chunk=10**7)
         states[n] = st
     runs: dict[int, list[dict]] = {n: [] for n in ns}
