@@ -235,10 +235,13 @@ def prefetch_heads(i, cellc, head, L, nc, per, d):
 
 
 @kernel
-def prefetch_neighbours(i, P, nbl, nbn):
-    """Prefetch the particle rows of i's neighbour list (see :func:`prefetch`)."""
+def prefetch_neighbours(i, P, nbl, nbn, cnt):
+    """Prefetch the particle rows and event rows (the counters the winner's is read from)
+    of i's neighbour list (see :func:`prefetch`)."""
     for a in range(nbn[i]):
-        prefetch(P, nbl[i, a])
+        j = nbl[i, a]
+        prefetch(P, j)
+        prefetch(cnt, j)
 
 
 # The indexed 4-ary heap below was the scheduler before the calendar; it is kept for the
@@ -1335,7 +1338,7 @@ def run_events(P, img, m, sp, alpha, cnt, tlast, evt, evtype, evp, evpc, ct, cp,
             j = evp[i]
             if cnt[j] != evpc[i]:
                 if use_nb:
-                    prefetch_neighbours(i, P, nbl, nbn)
+                    prefetch_neighbours(i, P, nbl, nbn, cnt)
                 else:
                     prefetch_cells(i, P, cellc, head, nxt, L, nc, per, d)
                 advance(i, tev, P, d, g, vd)
@@ -1350,8 +1353,8 @@ def run_events(P, img, m, sp, alpha, cnt, tlast, evt, evtype, evp, evpc, ct, cp,
                 acc[AC_NSTALE] += 1.0
                 continue
             if use_nb:
-                prefetch_neighbours(i, P, nbl, nbn)
-                prefetch_neighbours(j, P, nbl, nbn)
+                prefetch_neighbours(i, P, nbl, nbn, cnt)
+                prefetch_neighbours(j, P, nbl, nbn, cnt)
             else:
                 prefetch_heads(i, cellc, head, L, nc, per, d)
                 prefetch_heads(j, cellc, head, L, nc, per, d)
@@ -1532,12 +1535,16 @@ def run_events(P, img, m, sp, alpha, cnt, tlast, evt, evtype, evp, evpc, ct, cp,
         prefetch(P, k)
         if use_nb:
             prefetch(nbl, k)
+            prefetch(nbn, k)
         else:
             prefetch(cellc, k)
         if evtype[k] == EV_PAIR:
             prefetch(P, evp[k])
             prefetch(cnt, evp[k])
-            if not use_nb:
+            if use_nb:
+                prefetch(nbl, evp[k])
+                prefetch(nbn, evp[k])
+            else:
                 prefetch(cellc, evp[k])
         # Inelastic-collapse detector: the duration of successive windows of events
         # shrinks geometrically when a cluster collapses.
