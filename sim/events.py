@@ -116,6 +116,11 @@ STATUS_COLLAPSE = 1
 STATUS_NBOVER = 2
 
 INF = np.inf
+#: From this many particles the list path fetches the memory of the (guessed) next event
+#: while processing the current one (``benchmarks/md/attempts.md``, row 30: 0.87 at N = 1e6,
+#: 0.97 at 1.08e5, 1.04 at 3.2e4 where the state is in the L3 cache and the guess costs;
+#: the cell path gained nothing, rows 24 and 30).
+LOOKAHEAD_MIN_N = 100_000
 
 # The kernels allocate nothing, so they are compiled without numba's reference counting
 # (NRT, the private option ``_nrt``).  With it, every call of a helper that takes ~20
@@ -420,6 +425,30 @@ def cal_min(evt, t, cqh, cql, cqf, cqi):
                 j = cql[j, 0]
             return best
         cqi[0] = b + 1
+
+
+@kernel
+def cal_peek(i, q, evt, cqh, cql, cqi):
+    """The particle with the earliest event after i's, as the calendar holds them now, other
+    than i's partner q (whose event is usually the same collision; -1: none in the current
+    or the next bucket).  Read-only: a guess of the next event, made
+    while i's event is processed, so that its memory can be fetched in the meantime."""
+    nb = cqi[1]
+    b = cqi[0]
+    stop = min(b + 2, nb + 1)
+    while b < stop:
+        j = cqh[b]
+        best = -1
+        tb = INF
+        while j >= 0:
+            if j != i and j != q and evt[j] < tb:
+                tb = evt[j]
+                best = j
+            j = cql[j, 0]
+        if best >= 0:
+            return best
+        b += 1
+    return -1
 
 
 @kernel
@@ -1320,6 +1349,7 @@ def run_events(P, img, m, sp, alpha, cnt, tlast, evt, evtype, evp, evpc, ct, cp,
     ndof = d * n
     use_nb = ip[IP_NBL] != 0
     flux = ip[IP_FLUX]
+    lookahead = use_nb and n >= LOOKAHEAD_MIN_N
     nexti = -1
     while acc[AC_NPAIR] < stop_pair:
         i = nexti if nexti >= 0 else cal_min(evt, acc[AC_T], cqh, cql, cqf, cqi)
@@ -1327,6 +1357,19 @@ def run_events(P, img, m, sp, alpha, cnt, tlast, evt, evtype, evp, evpc, ct, cp,
         tev = evt[i]
         if tev > t_stop or tev == INF:
             break
+        # List path at large N (the state beyond the L3 cache): the event after this one is
+        # guessed now (right ~80 % of the time) and its rows fetched while this one is
+        # processed; at its end, its neighbours' rows.
+        la = -1
+        if lookahead:
+            la = cal_peek(i, evp[i] if evtype[i] == EV_PAIR else -1, evt, cqh, cql, cqi)
+            if la >= 0:
+                prefetch(P, la)
+                prefetch(cnt, la)
+                prefetch(evt, la)
+                prefetch(cql, la)
+                prefetch(nbl, la)
+                prefetch(nbn, la)
         tnow = acc[AC_T]
         if nu0c != 0.0:
             tkin = 2.0 * acc[AC_EKIN] / ndof
@@ -1546,6 +1589,8 @@ def run_events(P, img, m, sp, alpha, cnt, tlast, evt, evtype, evp, evpc, ct, cp,
                 prefetch(nbn, evp[k])
             else:
                 prefetch(cellc, evp[k])
+        if k == la:
+            prefetch_neighbours(k, P, nbl, nbn, cnt)
         # Inelastic-collapse detector: the duration of successive windows of events
         # shrinks geometrically when a cluster collapses.
         acc[AC_WCOUNT] += 1.0
