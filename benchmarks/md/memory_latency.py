@@ -82,8 +82,9 @@ def main() -> None:
     for mb in sizes:
         cells = [f"{r['ns_per_round']:.0f}" for r in rows if r["mb"] == mb]
         lines.append(f"| {mb} MB | " + " | ".join(cells) + " |")
-    lines += ["", "Machine: " + "; ".join(meta["lscpu"][:1] + [
-        x.strip() for x in meta["lscpu"] if "Model name" in x])]
+    lines += ["", "Machine: " + "; ".join(" ".join(x.split()) for x in meta["lscpu"]
+                                          if x.split(":")[0] in ("Model name", "CPU family",
+                                                                 "Model", "CPU(s)"))]
     (HERE / "memory_latency.md").write_text("\n".join(lines) + "\n")
 
 

@@ -228,8 +228,10 @@ def main(argv: list[str] | None = None) -> None:
              f"Python {info['python']}, numba {info['numba']}. The machine (2 cores) was "
              "shared with other jobs: the load column is the 1-minute load average "
              "sampled before each run.", "",
-             *table(rows), "", "Machine (`lscpu | head`):", "", "```", *info["lscpu"], "```",
-             ""]
+             *table(rows), "", "Earlier tables, why they differ (another CPU, a loaded "
+             "machine) and the load-independent instruction counts: `attempts.md` (section "
+             "\"Side by side, round 3\") and `instructions.md`.", "",
+             "Machine (`lscpu | head`):", "", "```", *info["lscpu"], "```", ""]
     print("\n".join(lines))
     if not a.no_write:
         (HERE / "side_by_side.json").write_text(json.dumps(out, indent=1) + "\n")
