@@ -1018,8 +1018,9 @@ def nb_scan(i, ctr, P, nbl, nbn, cellc, head, L, nc, d, shell, only_greater, fp,
     n0 = nc[0]
     n1 = nc[1]
     n2 = nc[2] if d == 3 else 3
-    if (ci0 == 0 or ci0 == n0 - 1 or ci1 == 0 or ci1 == n1 - 1 or ci2 == 0
-            or ci2 == n2 - 1):
+    edge = (ci0 == 0 or ci0 == n0 - 1 or ci1 == 0 or ci1 == n1 - 1 or ci2 == 0
+            or ci2 == n2 - 1)
+    if edge:
         hx = 0.5 * lx
         hy = 0.5 * ly
         hz = 0.5 * lz
@@ -1037,18 +1038,20 @@ def nb_scan(i, ctr, P, nbl, nbn, cellc, head, L, nc, d, shell, only_greater, fp,
                         dx = c0i - ctr[j, 0]
                         dy = c1i - ctr[j, 1]
                         dz = c2i - ctr[j, 2]
-                        if dx > hx:
-                            dx -= lx
-                        elif dx < -hx:
-                            dx += lx
-                        if dy > hy:
-                            dy -= ly
-                        elif dy < -hy:
-                            dy += ly
-                        if dz > hz:
-                            dz -= lz
-                        elif dz < -hz:
-                            dz += lz
+                        # A loop-invariant flag, so that LLVM can unswitch the loop.
+                        if edge:
+                            if dx > hx:
+                                dx -= lx
+                            elif dx < -hx:
+                                dx += lx
+                            if dy > hy:
+                                dy -= ly
+                            elif dy < -hy:
+                                dy += ly
+                            if dz > hz:
+                                dz -= lz
+                            elif dz < -hz:
+                                dz += lz
                         if dx * dx + dy * dy + dz * dz < rc2:
                             nj = nbn[j]
                             if ni >= cap or nj >= cap:
@@ -1141,8 +1144,9 @@ def predict_nb(i, t, P, cnt, evt, evtype, evp, evpc, ct, cp, cpc, ctr, nbl, nbn,
     hx = INF
     hy = INF
     hz = INF
-    if (c0 < w[0] or c0 >= lx - w[0] or c1 < w[1] or c1 >= ly - w[1]
-            or (d == 3 and (c2 < w[2] or c2 >= lz - w[2]))):
+    edge = (c0 < w[0] or c0 >= lx - w[0] or c1 < w[1] or c1 >= ly - w[1]
+            or (d == 3 and (c2 < w[2] or c2 >= lz - w[2])))
+    if edge:
         hx = 0.5 * lx
         hy = 0.5 * ly
         hz = 0.5 * lz
@@ -1177,18 +1181,19 @@ def predict_nb(i, t, P, cnt, evt, evtype, evp, evpc, ct, cp, cpc, ctr, nbl, nbn,
         dx0 = ri0 - (P[j, 0] + P[j, 3] * dtj)
         dx1 = ri1 - (P[j, 1] + P[j, 4] * dtj)
         dx2 = ri2 - (P[j, 2] + P[j, 5] * dtj)
-        if dx0 > hx:
-            dx0 -= lx
-        elif dx0 < -hx:
-            dx0 += lx
-        if dx1 > hy:
-            dx1 -= ly
-        elif dx1 < -hy:
-            dx1 += ly
-        if dx2 > hz:
-            dx2 -= lz
-        elif dx2 < -hz:
-            dx2 += lz
+        if edge:  # loop-invariant: LLVM can unswitch the loop
+            if dx0 > hx:
+                dx0 -= lx
+            elif dx0 < -hx:
+                dx0 += lx
+            if dx1 > hy:
+                dx1 -= ly
+            elif dx1 < -hy:
+                dx1 += ly
+            if dx2 > hz:
+                dx2 -= lz
+            elif dx2 < -hz:
+                dx2 += lz
         dv0 = vi0 - P[j, 3]
         dv1 = vi1 - P[j, 4]
         dv2 = vi2 - P[j, 5]
