@@ -945,10 +945,11 @@ def kinetic_energy(v, m):
 
 
 @kernel
-def _mimage(dx, lk):
-    if dx > 0.5 * lk:
+def _fold(dx, h, lk):
+    """dx taken to the minimum image when it is beyond the half side h = lk / 2."""
+    if dx > h:
         return dx - lk
-    if dx < -0.5 * lk:
+    if dx < -h:
         return dx + lk
     return dx
 
@@ -1038,20 +1039,10 @@ def nb_scan(i, ctr, P, nbl, nbn, cellc, head, L, nc, d, shell, only_greater, fp,
                         dx = c0i - ctr[j, 0]
                         dy = c1i - ctr[j, 1]
                         dz = c2i - ctr[j, 2]
-                        # A loop-invariant flag, so that LLVM can unswitch the loop.
-                        if edge:
-                            if dx > hx:
-                                dx -= lx
-                            elif dx < -hx:
-                                dx += lx
-                            if dy > hy:
-                                dy -= ly
-                            elif dy < -hy:
-                                dy += ly
-                            if dz > hz:
-                                dz -= lz
-                            elif dz < -hz:
-                                dz += lz
+                        if edge:  # loop-invariant: two instructions when false
+                            dx = _fold(dx, hx, lx)
+                            dy = _fold(dy, hy, ly)
+                            dz = _fold(dz, hz, lz)
                         if dx * dx + dy * dy + dz * dz < rc2:
                             nj = nbn[j]
                             if ni >= cap or nj >= cap:
@@ -1181,19 +1172,10 @@ def predict_nb(i, t, P, cnt, evt, evtype, evp, evpc, ct, cp, cpc, ctr, nbl, nbn,
         dx0 = ri0 - (P[j, 0] + P[j, 3] * dtj)
         dx1 = ri1 - (P[j, 1] + P[j, 4] * dtj)
         dx2 = ri2 - (P[j, 2] + P[j, 5] * dtj)
-        if edge:  # loop-invariant: LLVM can unswitch the loop
-            if dx0 > hx:
-                dx0 -= lx
-            elif dx0 < -hx:
-                dx0 += lx
-            if dx1 > hy:
-                dx1 -= ly
-            elif dx1 < -hy:
-                dx1 += ly
-            if dx2 > hz:
-                dx2 -= lz
-            elif dx2 < -hz:
-                dx2 += lz
+        if edge:  # loop-invariant: two instructions when false
+            dx0 = _fold(dx0, hx, lx)
+            dx1 = _fold(dx1, hy, ly)
+            dx2 = _fold(dx2, hz, lz)
         dv0 = vi0 - P[j, 3]
         dv1 = vi1 - P[j, 4]
         dv2 = vi2 - P[j, 5]
