@@ -133,3 +133,17 @@ def test_kernels_run_without_reference_counting_on_this_numba():
     from sim import events as ev
 
     assert ev.kernel_options().get("_nrt") is False
+
+
+def test_the_look_ahead_path_at_large_n_conserves_energy_without_overlaps():
+    # From LOOKAHEAD_MIN_N particles the list path prefetches the guessed next event
+    # (benchmarks/md/attempts.md, row 30); it only reads, so an elastic run must keep its
+    # energy to round-off (1e-12: ~1e-15 per collision over 2e4 collisions, with margin)
+    # and never overlap (-1e-9: the gap criterion of benchmarks/md/conservation.py).
+    st = build_equilibrium(d=3, n=ev.LOOKAHEAD_MIN_N, phi=0.3, seed=2)
+    assert st.neighbour_lists
+    e0 = ev.kinetic_energy(st.v, st.m)
+    run(st, n_collisions=20_000)
+    _, v = st.synced()
+    assert abs(ev.kinetic_energy(v, st.m) / e0 - 1.0) < 1e-12
+    assert overlap_gap(st) > -1e-9
