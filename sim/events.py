@@ -431,8 +431,9 @@ def cal_min(evt, t, cqh, cql, cqf, cqi):
 def cal_peek(i, q, evt, cqh, cql, cqi):
     """The particle with the earliest event after i's, as the calendar holds them now, other
     than i's partner q (whose event is usually the same collision; -1: none in the current
-    or the next bucket).  Read-only: a guess of the next event, made
-    while i's event is processed, so that its memory can be fetched in the meantime."""
+    or the next bucket).  Read-only: a guess of the next event, made while i's event is
+    processed, so that its memory can be fetched in the meantime (right ~80 % of the
+    time: the events of i and its partner may come before it)."""
     nb = cqi[1]
     b = cqi[0]
     stop = min(b + 2, nb + 1)
