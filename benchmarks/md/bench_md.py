@@ -25,7 +25,7 @@ import numba
 from chapman.atomic import write_text_atomic
 from sim.observables import chi_contact
 from sim.scenes import build_equilibrium, sphere_volume
-from sim.state import overlap_gap, run
+from sim.state import LIST_MIN_PACKING, overlap_gap, run
 
 
 def enskog_rate(d: int, phi: float) -> float:
@@ -97,8 +97,8 @@ def main(large: bool = False) -> None:
              "",
              "Path: `cells` = cell lists with cell-crossing events; `lists` = neighbour lists "
              "with a 0.5 sigma shell, rebuilt when a particle leaves its shell (used by default "
-             "for periodic, gravity-free 3D boxes with phi >= 0.4, where they were measured "
-             "faster; rows marked forced show the other path).",
+             f"for periodic, gravity-free 3D boxes with phi >= {LIST_MIN_PACKING}, where they "
+             "were measured faster; rows marked forced show the other path).",
              "",
              "Repeated runs on the shared machine scatter by 10-50% with the load (the loop "
              "is bound by memory latency, and other jobs share the caches); compare rows of one "
