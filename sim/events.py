@@ -1005,15 +1005,15 @@ def nb_scan(i, ctr, P, nbl, nbn, cellc, head, L, nc, d, shell, only_greater, fp,
     rc = (0.5 * (P[i, 7] + fp[FP_SMAX]) + shell) * (1.0 + 1e-9)
     rc2 = rc * rc
     cap = nbl.shape[1]
-    # Box sides and the image test's half sides held in locals: the loop stores into the
-    # lists, after which every load from an array would otherwise be repeated.  A centre
-    # in an interior cell sees its 3^d cells without wrapping: its half sides are inf.
+    # Box sides and half sides held in locals: the loop stores into the lists, after
+    # which every load from an array would otherwise be repeated.  A centre in an
+    # interior cell sees its 3^d cells without wrapping (``edge`` false: no image test).
     lx = L[0]
     ly = L[1]
     lz = L[2] if d == 3 else INF
-    hx = INF
-    hy = INF
-    hz = INF
+    hx = 0.5 * lx
+    hy = 0.5 * ly
+    hz = 0.5 * lz
     ci0 = cellc[i, 0]
     ci1 = cellc[i, 1]
     ci2 = cellc[i, 2] if d == 3 else 1
@@ -1022,10 +1022,6 @@ def nb_scan(i, ctr, P, nbl, nbn, cellc, head, L, nc, d, shell, only_greater, fp,
     n2 = nc[2] if d == 3 else 3
     edge = (ci0 == 0 or ci0 == n0 - 1 or ci1 == 0 or ci1 == n1 - 1 or ci2 == 0
             or ci2 == n2 - 1)
-    if edge:
-        hx = 0.5 * lx
-        hy = 0.5 * ly
-        hz = 0.5 * lz
     ni = nbn[i]
     for o2 in range(lo2, hi2):
         c2 = _wrap(ci2 + o2, n2) if d == 3 else 0
@@ -1132,16 +1128,12 @@ def predict_nb(i, t, P, cnt, evt, evtype, evp, evpc, ct, cp, cpc, ctr, nbl, nbn,
     lx = L[0]
     ly = L[1]
     lz = L[2] if d == 3 else INF
-    # Half box sides for the image test; inf (never true) for interior particles.
-    hx = INF
-    hy = INF
-    hz = INF
+    # Half box sides for the image test, which only a centre in a boundary cell needs.
+    hx = 0.5 * lx
+    hy = 0.5 * ly
+    hz = 0.5 * lz
     edge = (c0 < w[0] or c0 >= lx - w[0] or c1 < w[1] or c1 >= ly - w[1]
             or (d == 3 and (c2 < w[2] or c2 >= lz - w[2])))
-    if edge:
-        hx = 0.5 * lx
-        hy = 0.5 * ly
-        hz = 0.5 * lz
     # Shell escape: |r - c + v t| = delta/2, first root (the particle is inside).
     e0 = ri0 - c0
     e1 = ri1 - c1
@@ -1577,7 +1569,7 @@ def run_events(P, img, m, sp, alpha, cnt, tlast, evt, evtype, evp, evpc, ct, cp,
                 prefetch(nbn, evp[k])
             else:
                 prefetch(cellc, evp[k])
-        if k == la:
+        if la >= 0 and k == la:
             prefetch_neighbours(k, P, nbl, nbn, cnt)
         # Inelastic-collapse detector: the duration of successive windows of events
         # shrinks geometrically when a cluster collapses.
